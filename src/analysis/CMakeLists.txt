@@ -1,0 +1,1 @@
+# src/analysis: see STYLE.md for its place in the layering

@@ -1,0 +1,1 @@
+# src/cli: see STYLE.md for its place in the layering

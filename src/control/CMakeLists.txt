@@ -1,0 +1,1 @@
+# src/control: see STYLE.md for its place in the layering

@@ -1,0 +1,3 @@
+tumbledock_add_library(core
+  SOURCES error.cpp
+  DEPS Eigen3::Eigen)

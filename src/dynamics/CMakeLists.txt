@@ -1,0 +1,1 @@
+# src/dynamics: see STYLE.md for its place in the layering

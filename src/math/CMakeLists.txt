@@ -1,0 +1,3 @@
+tumbledock_add_library(math
+  SOURCES rotation.cpp
+  DEPS tumbledock::core)

@@ -1,0 +1,1 @@
+# src/report: see STYLE.md for its place in the layering

@@ -1,0 +1,1 @@
+# src/riccati: see STYLE.md for its place in the layering

@@ -1,0 +1,1 @@
+# src/sim: see STYLE.md for its place in the layering

@@ -1,0 +1,1 @@
+# src/study: see STYLE.md for its place in the layering
