@@ -23,7 +23,7 @@ struct OrbitState {
   Vector3d v_I = Vector3d::Zero();  ///< velocity in I [m/s]
   double radius = 0.0;              ///< |r| [m]
   double radius_rate = 0.0;         ///< dr/dt [m/s]
-  double true_anomaly = 0.0;        ///< [rad]
+  double true_anomaly = 0.0;        ///< [rad], continuous in t (not wrapped: ν(0) = ν0, +2π/rev)
   double anomaly_rate = 0.0;        ///< dν/dt = |w_OI| [rad/s]
   double anomaly_acceleration = 0.0;  ///< d²ν/dt² [rad/s²]
   Matrix3d R_OI = Matrix3d::Identity();  ///< maps I components to O components
@@ -44,13 +44,23 @@ class KeplerOrbit {
   const OrbitElements& elements() const { return elements_; }
 
   /// Eccentric anomaly E with E − e·sin E = M, to machine precision (Newton with a safe start).
+  /// M is reduced to [−π, π) first and E is returned on the same revolution as M (E = M at
+  /// e = 0 and at M = kπ); requires 0 ≤ e < 1. At most kMaxKeplerIterations Newton steps.
   static double SolveKeplerEquation(double mean_anomaly, double eccentricity);
+  static constexpr int kMaxKeplerIterations = 50;
 
   /// Position and velocity in I from orbital elements with the given true anomaly.
   static void ElementsToCartesian(const OrbitElements& elements, double true_anomaly,
                                   Vector3d* r_I, Vector3d* v_I);
   /// Orbital elements of an inertial state (used to build an independent chaser orbit in tests).
+  /// Requires a bound, non-rectilinear orbit (0 ≤ e < 1). Degenerate angles: for i = 0 the node
+  /// is taken on the I x axis (Ω = 0); for e = 0 the perigee is taken at the node (ω = 0).
+  /// The returned true_anomaly_at_epoch is the true anomaly of (r_I, v_I), in (−π, π].
   static OrbitElements CartesianToElements(const Vector3d& r_I, const Vector3d& v_I, double mu);
+
+  /// Perifocal → inertial rotation R_IP = Rz(Ω)·Rx(i)·Rz(ω) (columns: perigee direction,
+  /// in-plane normal, orbit normal, in I).
+  static Matrix3d PerifocalToInertial(const OrbitElements& elements);
 
  private:
   OrbitElements elements_;

@@ -60,16 +60,43 @@ struct DockingPoints {
   Vector3d v_pts_O = Vector3d::Zero();  ///< [m/s]
 };
 
+/// Relative attitude q_CD = q_CI ⊗ q_DI⁻¹ (chaser w.r.t. debris, scalar last; sign as computed,
+/// not canonicalised).
+Vector4d RelativeAttitude_CD(const PlantState& state);
+/// Relative rate of C w.r.t. D in C: w_CD_C = w_CI_C − R_CD·w_DI_D [rad/s].
+Vector3d RelativeRate_CD_C(const PlantState& state);
+/// Relative rate of C w.r.t. D in D: w_CD_D = R_DC·w_CI_C − w_DI_D [rad/s] (trajectory column).
+Vector3d RelativeRate_CD_D(const PlantState& state);
+
 /// Immutable validated plant; all functions are const and reentrant.
 class Plant {
  public:
   explicit Plant(const PlantModel& model);
 
-  /// dx/dt of the packed state for the held command (wheel torque passed through the momentum
-  /// envelope by EffectiveWheelTorque).
+  /// dx/dt of the packed state for the held command. The command is first clipped by
+  /// ApplyCommandLimits (idempotent, so a caller that already clipped gets the same result), then
+  /// the wheel torque is passed through the momentum envelope by EffectiveWheelTorque:
+  ///   debris:  dq_DI/dt = ½Ξ(q_DI)·w_DI_D,  I_D·dw_DI_D/dt = −w_DI_D × I_D·w_DI_D
+  ///   chaser:  dq_CI/dt = ½Ξ(q_CI)·w_CI_C,
+  ///            I_C·dw_CI_C/dt = −w × (I_C·w + h_w) − τ_eff + d_C × F_C,  dh_w_C/dt = τ_eff
+  ///   translation: dr_CD_O/dt = v_CD_O, dv_CD_O/dt = RelativeAcceleration_O(R_OC·F_C)
+  /// with R_OC = R_OI·R(q_CI)ᵀ and the debris orbit at t from the Kepler orbit. Quaternions are
+  /// not renormalised here (the integrator's caller may renormalise after a step); rotation
+  /// matrices are built from q/|q| so a slightly non-unit stage quaternion does not scale forces.
+  /// No heap allocation.
   PlantVector Derivative(double t, const PlantVector& x, const ActuatorCommand& command) const;
 
   DockingPoints DockingPointsAt(double t, const PlantState& state) const;
+
+  /// Chaser total angular momentum (body + wheels) in I: R_IC·(I_C·w_CI_C + h_w_C) [N·m·s].
+  /// Constant without thrust (any wheel torque is internal).
+  Vector3d ChaserAngularMomentum_I(const PlantState& state) const;
+  /// Debris angular momentum in I: R_ID·I_D·w_DI_D [N·m·s] (constant: torque-free).
+  Vector3d DebrisAngularMomentum_I(const PlantState& state) const;
+  /// Debris rotational kinetic energy ½·w_DI_Dᵀ·I_D·w_DI_D [J] (constant: torque-free).
+  double DebrisKineticEnergy(const PlantState& state) const;
+  /// Chaser body rotational kinetic energy ½·w_CI_Cᵀ·I_C·w_CI_C [J] (wheels excluded).
+  double ChaserKineticEnergy(const PlantState& state) const;
 
   const PlantModel& model() const { return model_; }
   const KeplerOrbit& orbit() const { return orbit_; }
