@@ -1,1 +1,2 @@
 # tests for src/dynamics
+tumbledock_add_test(dynamics_kepler_orbit_test SOURCES kepler_orbit_test.cpp DEPS tumbledock::dynamics)
