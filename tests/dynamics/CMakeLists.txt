@@ -1,2 +1,3 @@
 # tests for src/dynamics
 tumbledock_add_test(dynamics_kepler_orbit_test SOURCES kepler_orbit_test.cpp DEPS tumbledock::dynamics)
+tumbledock_add_test(dynamics_relative_translation_test SOURCES relative_translation_test.cpp DEPS tumbledock::dynamics)
