@@ -153,6 +153,110 @@ tumbledock_math/fast:
 .PHONY : tumbledock_math/fast
 
 #=============================================================================
+# Target rules for targets named tumbledock_riccati
+
+# Build rule for target.
+tumbledock_riccati: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock_riccati
+.PHONY : tumbledock_riccati
+
+# fast build rule for target.
+tumbledock_riccati/fast:
+	$(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/build
+.PHONY : tumbledock_riccati/fast
+
+#=============================================================================
+# Target rules for targets named tumbledock_dynamics
+
+# Build rule for target.
+tumbledock_dynamics: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock_dynamics
+.PHONY : tumbledock_dynamics
+
+# fast build rule for target.
+tumbledock_dynamics/fast:
+	$(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build
+.PHONY : tumbledock_dynamics/fast
+
+#=============================================================================
+# Target rules for targets named tumbledock_control
+
+# Build rule for target.
+tumbledock_control: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock_control
+.PHONY : tumbledock_control
+
+# fast build rule for target.
+tumbledock_control/fast:
+	$(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/build
+.PHONY : tumbledock_control/fast
+
+#=============================================================================
+# Target rules for targets named tumbledock_sim
+
+# Build rule for target.
+tumbledock_sim: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock_sim
+.PHONY : tumbledock_sim
+
+# fast build rule for target.
+tumbledock_sim/fast:
+	$(MAKE) $(MAKESILENT) -f src/sim/CMakeFiles/tumbledock_sim.dir/build.make src/sim/CMakeFiles/tumbledock_sim.dir/build
+.PHONY : tumbledock_sim/fast
+
+#=============================================================================
+# Target rules for targets named tumbledock_study
+
+# Build rule for target.
+tumbledock_study: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock_study
+.PHONY : tumbledock_study
+
+# fast build rule for target.
+tumbledock_study/fast:
+	$(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/build
+.PHONY : tumbledock_study/fast
+
+#=============================================================================
+# Target rules for targets named tumbledock_report
+
+# Build rule for target.
+tumbledock_report: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock_report
+.PHONY : tumbledock_report
+
+# fast build rule for target.
+tumbledock_report/fast:
+	$(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/build
+.PHONY : tumbledock_report/fast
+
+#=============================================================================
+# Target rules for targets named tumbledock_cli
+
+# Build rule for target.
+tumbledock_cli: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock_cli
+.PHONY : tumbledock_cli
+
+# fast build rule for target.
+tumbledock_cli/fast:
+	$(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock_cli.dir/build.make src/cli/CMakeFiles/tumbledock_cli.dir/build
+.PHONY : tumbledock_cli/fast
+
+#=============================================================================
+# Target rules for targets named tumbledock
+
+# Build rule for target.
+tumbledock: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tumbledock
+.PHONY : tumbledock
+
+# fast build rule for target.
+tumbledock/fast:
+	$(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock.dir/build.make src/cli/CMakeFiles/tumbledock.dir/build
+.PHONY : tumbledock/fast
+
+#=============================================================================
 # Target rules for targets named math_rotation_test
 
 # Build rule for target.
@@ -165,6 +269,58 @@ math_rotation_test/fast:
 	$(MAKE) $(MAKESILENT) -f tests/math/CMakeFiles/math_rotation_test.dir/build.make tests/math/CMakeFiles/math_rotation_test.dir/build
 .PHONY : math_rotation_test/fast
 
+#=============================================================================
+# Target rules for targets named dynamics_kepler_orbit_test
+
+# Build rule for target.
+dynamics_kepler_orbit_test: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 dynamics_kepler_orbit_test
+.PHONY : dynamics_kepler_orbit_test
+
+# fast build rule for target.
+dynamics_kepler_orbit_test/fast:
+	$(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/build
+.PHONY : dynamics_kepler_orbit_test/fast
+
+#=============================================================================
+# Target rules for targets named dynamics_relative_translation_test
+
+# Build rule for target.
+dynamics_relative_translation_test: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 dynamics_relative_translation_test
+.PHONY : dynamics_relative_translation_test
+
+# fast build rule for target.
+dynamics_relative_translation_test/fast:
+	$(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/build
+.PHONY : dynamics_relative_translation_test/fast
+
+#=============================================================================
+# Target rules for targets named dynamics_rigid_body_test
+
+# Build rule for target.
+dynamics_rigid_body_test: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 dynamics_rigid_body_test
+.PHONY : dynamics_rigid_body_test
+
+# fast build rule for target.
+dynamics_rigid_body_test/fast:
+	$(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/build
+.PHONY : dynamics_rigid_body_test/fast
+
+#=============================================================================
+# Target rules for targets named dynamics_plant_test
+
+# Build rule for target.
+dynamics_plant_test: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 dynamics_plant_test
+.PHONY : dynamics_plant_test
+
+# fast build rule for target.
+dynamics_plant_test/fast:
+	$(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_plant_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_plant_test.dir/build
+.PHONY : dynamics_plant_test/fast
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -174,9 +330,21 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... dynamics_kepler_orbit_test"
+	@echo "... dynamics_plant_test"
+	@echo "... dynamics_relative_translation_test"
+	@echo "... dynamics_rigid_body_test"
 	@echo "... math_rotation_test"
+	@echo "... tumbledock"
+	@echo "... tumbledock_cli"
+	@echo "... tumbledock_control"
 	@echo "... tumbledock_core"
+	@echo "... tumbledock_dynamics"
 	@echo "... tumbledock_math"
+	@echo "... tumbledock_report"
+	@echo "... tumbledock_riccati"
+	@echo "... tumbledock_sim"
+	@echo "... tumbledock_study"
 .PHONY : help
 
 

@@ -126,6 +126,82 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+src/cli/CMakeFiles/tumbledock_cli.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/cli/CMakeFiles/tumbledock_cli.dir/rule
+.PHONY : src/cli/CMakeFiles/tumbledock_cli.dir/rule
+
+# Convenience name for target.
+tumbledock_cli: src/cli/CMakeFiles/tumbledock_cli.dir/rule
+.PHONY : tumbledock_cli
+
+# fast build rule for target.
+tumbledock_cli/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock_cli.dir/build.make src/cli/CMakeFiles/tumbledock_cli.dir/build
+.PHONY : tumbledock_cli/fast
+
+# Convenience name for target.
+src/cli/CMakeFiles/tumbledock.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/cli/CMakeFiles/tumbledock.dir/rule
+.PHONY : src/cli/CMakeFiles/tumbledock.dir/rule
+
+# Convenience name for target.
+tumbledock: src/cli/CMakeFiles/tumbledock.dir/rule
+.PHONY : tumbledock
+
+# fast build rule for target.
+tumbledock/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock.dir/build.make src/cli/CMakeFiles/tumbledock.dir/build
+.PHONY : tumbledock/fast
+
+main.o: main.cpp.o
+.PHONY : main.o
+
+# target to build an object file
+main.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock.dir/build.make src/cli/CMakeFiles/tumbledock.dir/main.cpp.o
+.PHONY : main.cpp.o
+
+main.i: main.cpp.i
+.PHONY : main.i
+
+# target to preprocess a source file
+main.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock.dir/build.make src/cli/CMakeFiles/tumbledock.dir/main.cpp.i
+.PHONY : main.cpp.i
+
+main.s: main.cpp.s
+.PHONY : main.s
+
+# target to generate assembly for a file
+main.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock.dir/build.make src/cli/CMakeFiles/tumbledock.dir/main.cpp.s
+.PHONY : main.cpp.s
+
+run_command.o: run_command.cpp.o
+.PHONY : run_command.o
+
+# target to build an object file
+run_command.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock_cli.dir/build.make src/cli/CMakeFiles/tumbledock_cli.dir/run_command.cpp.o
+.PHONY : run_command.cpp.o
+
+run_command.i: run_command.cpp.i
+.PHONY : run_command.i
+
+# target to preprocess a source file
+run_command.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock_cli.dir/build.make src/cli/CMakeFiles/tumbledock_cli.dir/run_command.cpp.i
+.PHONY : run_command.cpp.i
+
+run_command.s: run_command.cpp.s
+.PHONY : run_command.s
+
+# target to generate assembly for a file
+run_command.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/cli/CMakeFiles/tumbledock_cli.dir/build.make src/cli/CMakeFiles/tumbledock_cli.dir/run_command.cpp.s
+.PHONY : run_command.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +211,14 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... tumbledock"
+	@echo "... tumbledock_cli"
+	@echo "... main.o"
+	@echo "... main.i"
+	@echo "... main.s"
+	@echo "... run_command.o"
+	@echo "... run_command.i"
+	@echo "... run_command.s"
 .PHONY : help
 
 

@@ -126,6 +126,92 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+src/control/CMakeFiles/tumbledock_control.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/control/CMakeFiles/tumbledock_control.dir/rule
+.PHONY : src/control/CMakeFiles/tumbledock_control.dir/rule
+
+# Convenience name for target.
+tumbledock_control: src/control/CMakeFiles/tumbledock_control.dir/rule
+.PHONY : tumbledock_control
+
+# fast build rule for target.
+tumbledock_control/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/build
+.PHONY : tumbledock_control/fast
+
+relative_state.o: relative_state.cpp.o
+.PHONY : relative_state.o
+
+# target to build an object file
+relative_state.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/relative_state.cpp.o
+.PHONY : relative_state.cpp.o
+
+relative_state.i: relative_state.cpp.i
+.PHONY : relative_state.i
+
+# target to preprocess a source file
+relative_state.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/relative_state.cpp.i
+.PHONY : relative_state.cpp.i
+
+relative_state.s: relative_state.cpp.s
+.PHONY : relative_state.s
+
+# target to generate assembly for a file
+relative_state.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/relative_state.cpp.s
+.PHONY : relative_state.cpp.s
+
+sdc_factorisation.o: sdc_factorisation.cpp.o
+.PHONY : sdc_factorisation.o
+
+# target to build an object file
+sdc_factorisation.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/sdc_factorisation.cpp.o
+.PHONY : sdc_factorisation.cpp.o
+
+sdc_factorisation.i: sdc_factorisation.cpp.i
+.PHONY : sdc_factorisation.i
+
+# target to preprocess a source file
+sdc_factorisation.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/sdc_factorisation.cpp.i
+.PHONY : sdc_factorisation.cpp.i
+
+sdc_factorisation.s: sdc_factorisation.cpp.s
+.PHONY : sdc_factorisation.s
+
+# target to generate assembly for a file
+sdc_factorisation.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/sdc_factorisation.cpp.s
+.PHONY : sdc_factorisation.cpp.s
+
+sdre_controller.o: sdre_controller.cpp.o
+.PHONY : sdre_controller.o
+
+# target to build an object file
+sdre_controller.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/sdre_controller.cpp.o
+.PHONY : sdre_controller.cpp.o
+
+sdre_controller.i: sdre_controller.cpp.i
+.PHONY : sdre_controller.i
+
+# target to preprocess a source file
+sdre_controller.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/sdre_controller.cpp.i
+.PHONY : sdre_controller.cpp.i
+
+sdre_controller.s: sdre_controller.cpp.s
+.PHONY : sdre_controller.s
+
+# target to generate assembly for a file
+sdre_controller.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/control/CMakeFiles/tumbledock_control.dir/build.make src/control/CMakeFiles/tumbledock_control.dir/sdre_controller.cpp.s
+.PHONY : sdre_controller.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +221,16 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... tumbledock_control"
+	@echo "... relative_state.o"
+	@echo "... relative_state.i"
+	@echo "... relative_state.s"
+	@echo "... sdc_factorisation.o"
+	@echo "... sdc_factorisation.i"
+	@echo "... sdc_factorisation.s"
+	@echo "... sdre_controller.o"
+	@echo "... sdre_controller.i"
+	@echo "... sdre_controller.s"
 .PHONY : help
 
 

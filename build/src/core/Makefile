@@ -140,6 +140,30 @@ tumbledock_core/fast:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/core/CMakeFiles/tumbledock_core.dir/build.make src/core/CMakeFiles/tumbledock_core.dir/build
 .PHONY : tumbledock_core/fast
 
+atomic_file.o: atomic_file.cpp.o
+.PHONY : atomic_file.o
+
+# target to build an object file
+atomic_file.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/core/CMakeFiles/tumbledock_core.dir/build.make src/core/CMakeFiles/tumbledock_core.dir/atomic_file.cpp.o
+.PHONY : atomic_file.cpp.o
+
+atomic_file.i: atomic_file.cpp.i
+.PHONY : atomic_file.i
+
+# target to preprocess a source file
+atomic_file.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/core/CMakeFiles/tumbledock_core.dir/build.make src/core/CMakeFiles/tumbledock_core.dir/atomic_file.cpp.i
+.PHONY : atomic_file.cpp.i
+
+atomic_file.s: atomic_file.cpp.s
+.PHONY : atomic_file.s
+
+# target to generate assembly for a file
+atomic_file.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/core/CMakeFiles/tumbledock_core.dir/build.make src/core/CMakeFiles/tumbledock_core.dir/atomic_file.cpp.s
+.PHONY : atomic_file.cpp.s
+
 error.o: error.cpp.o
 .PHONY : error.o
 
@@ -174,6 +198,9 @@ help:
 	@echo "... rebuild_cache"
 	@echo "... test"
 	@echo "... tumbledock_core"
+	@echo "... atomic_file.o"
+	@echo "... atomic_file.i"
+	@echo "... atomic_file.s"
 	@echo "... error.o"
 	@echo "... error.i"
 	@echo "... error.s"

@@ -126,6 +126,140 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+src/dynamics/CMakeFiles/tumbledock_dynamics.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/dynamics/CMakeFiles/tumbledock_dynamics.dir/rule
+.PHONY : src/dynamics/CMakeFiles/tumbledock_dynamics.dir/rule
+
+# Convenience name for target.
+tumbledock_dynamics: src/dynamics/CMakeFiles/tumbledock_dynamics.dir/rule
+.PHONY : tumbledock_dynamics
+
+# fast build rule for target.
+tumbledock_dynamics/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build
+.PHONY : tumbledock_dynamics/fast
+
+actuators.o: actuators.cpp.o
+.PHONY : actuators.o
+
+# target to build an object file
+actuators.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/actuators.cpp.o
+.PHONY : actuators.cpp.o
+
+actuators.i: actuators.cpp.i
+.PHONY : actuators.i
+
+# target to preprocess a source file
+actuators.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/actuators.cpp.i
+.PHONY : actuators.cpp.i
+
+actuators.s: actuators.cpp.s
+.PHONY : actuators.s
+
+# target to generate assembly for a file
+actuators.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/actuators.cpp.s
+.PHONY : actuators.cpp.s
+
+kepler_orbit.o: kepler_orbit.cpp.o
+.PHONY : kepler_orbit.o
+
+# target to build an object file
+kepler_orbit.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/kepler_orbit.cpp.o
+.PHONY : kepler_orbit.cpp.o
+
+kepler_orbit.i: kepler_orbit.cpp.i
+.PHONY : kepler_orbit.i
+
+# target to preprocess a source file
+kepler_orbit.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/kepler_orbit.cpp.i
+.PHONY : kepler_orbit.cpp.i
+
+kepler_orbit.s: kepler_orbit.cpp.s
+.PHONY : kepler_orbit.s
+
+# target to generate assembly for a file
+kepler_orbit.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/kepler_orbit.cpp.s
+.PHONY : kepler_orbit.cpp.s
+
+plant.o: plant.cpp.o
+.PHONY : plant.o
+
+# target to build an object file
+plant.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/plant.cpp.o
+.PHONY : plant.cpp.o
+
+plant.i: plant.cpp.i
+.PHONY : plant.i
+
+# target to preprocess a source file
+plant.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/plant.cpp.i
+.PHONY : plant.cpp.i
+
+plant.s: plant.cpp.s
+.PHONY : plant.s
+
+# target to generate assembly for a file
+plant.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/plant.cpp.s
+.PHONY : plant.cpp.s
+
+relative_translation.o: relative_translation.cpp.o
+.PHONY : relative_translation.o
+
+# target to build an object file
+relative_translation.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/relative_translation.cpp.o
+.PHONY : relative_translation.cpp.o
+
+relative_translation.i: relative_translation.cpp.i
+.PHONY : relative_translation.i
+
+# target to preprocess a source file
+relative_translation.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/relative_translation.cpp.i
+.PHONY : relative_translation.cpp.i
+
+relative_translation.s: relative_translation.cpp.s
+.PHONY : relative_translation.s
+
+# target to generate assembly for a file
+relative_translation.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/relative_translation.cpp.s
+.PHONY : relative_translation.cpp.s
+
+rigid_body.o: rigid_body.cpp.o
+.PHONY : rigid_body.o
+
+# target to build an object file
+rigid_body.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/rigid_body.cpp.o
+.PHONY : rigid_body.cpp.o
+
+rigid_body.i: rigid_body.cpp.i
+.PHONY : rigid_body.i
+
+# target to preprocess a source file
+rigid_body.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/rigid_body.cpp.i
+.PHONY : rigid_body.cpp.i
+
+rigid_body.s: rigid_body.cpp.s
+.PHONY : rigid_body.s
+
+# target to generate assembly for a file
+rigid_body.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/dynamics/CMakeFiles/tumbledock_dynamics.dir/build.make src/dynamics/CMakeFiles/tumbledock_dynamics.dir/rigid_body.cpp.s
+.PHONY : rigid_body.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +269,22 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... tumbledock_dynamics"
+	@echo "... actuators.o"
+	@echo "... actuators.i"
+	@echo "... actuators.s"
+	@echo "... kepler_orbit.o"
+	@echo "... kepler_orbit.i"
+	@echo "... kepler_orbit.s"
+	@echo "... plant.o"
+	@echo "... plant.i"
+	@echo "... plant.s"
+	@echo "... relative_translation.o"
+	@echo "... relative_translation.i"
+	@echo "... relative_translation.s"
+	@echo "... rigid_body.o"
+	@echo "... rigid_body.i"
+	@echo "... rigid_body.s"
 .PHONY : help
 
 

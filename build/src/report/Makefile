@@ -126,6 +126,116 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+src/report/CMakeFiles/tumbledock_report.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/report/CMakeFiles/tumbledock_report.dir/rule
+.PHONY : src/report/CMakeFiles/tumbledock_report.dir/rule
+
+# Convenience name for target.
+tumbledock_report: src/report/CMakeFiles/tumbledock_report.dir/rule
+.PHONY : tumbledock_report
+
+# fast build rule for target.
+tumbledock_report/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/build
+.PHONY : tumbledock_report/fast
+
+gnuplot.o: gnuplot.cpp.o
+.PHONY : gnuplot.o
+
+# target to build an object file
+gnuplot.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/gnuplot.cpp.o
+.PHONY : gnuplot.cpp.o
+
+gnuplot.i: gnuplot.cpp.i
+.PHONY : gnuplot.i
+
+# target to preprocess a source file
+gnuplot.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/gnuplot.cpp.i
+.PHONY : gnuplot.cpp.i
+
+gnuplot.s: gnuplot.cpp.s
+.PHONY : gnuplot.s
+
+# target to generate assembly for a file
+gnuplot.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/gnuplot.cpp.s
+.PHONY : gnuplot.cpp.s
+
+provenance.o: provenance.cpp.o
+.PHONY : provenance.o
+
+# target to build an object file
+provenance.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/provenance.cpp.o
+.PHONY : provenance.cpp.o
+
+provenance.i: provenance.cpp.i
+.PHONY : provenance.i
+
+# target to preprocess a source file
+provenance.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/provenance.cpp.i
+.PHONY : provenance.cpp.i
+
+provenance.s: provenance.cpp.s
+.PHONY : provenance.s
+
+# target to generate assembly for a file
+provenance.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/provenance.cpp.s
+.PHONY : provenance.cpp.s
+
+report_writer.o: report_writer.cpp.o
+.PHONY : report_writer.o
+
+# target to build an object file
+report_writer.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/report_writer.cpp.o
+.PHONY : report_writer.cpp.o
+
+report_writer.i: report_writer.cpp.i
+.PHONY : report_writer.i
+
+# target to preprocess a source file
+report_writer.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/report_writer.cpp.i
+.PHONY : report_writer.cpp.i
+
+report_writer.s: report_writer.cpp.s
+.PHONY : report_writer.s
+
+# target to generate assembly for a file
+report_writer.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/report_writer.cpp.s
+.PHONY : report_writer.cpp.s
+
+simulation_output.o: simulation_output.cpp.o
+.PHONY : simulation_output.o
+
+# target to build an object file
+simulation_output.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/simulation_output.cpp.o
+.PHONY : simulation_output.cpp.o
+
+simulation_output.i: simulation_output.cpp.i
+.PHONY : simulation_output.i
+
+# target to preprocess a source file
+simulation_output.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/simulation_output.cpp.i
+.PHONY : simulation_output.cpp.i
+
+simulation_output.s: simulation_output.cpp.s
+.PHONY : simulation_output.s
+
+# target to generate assembly for a file
+simulation_output.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/report/CMakeFiles/tumbledock_report.dir/build.make src/report/CMakeFiles/tumbledock_report.dir/simulation_output.cpp.s
+.PHONY : simulation_output.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +245,19 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... tumbledock_report"
+	@echo "... gnuplot.o"
+	@echo "... gnuplot.i"
+	@echo "... gnuplot.s"
+	@echo "... provenance.o"
+	@echo "... provenance.i"
+	@echo "... provenance.s"
+	@echo "... report_writer.o"
+	@echo "... report_writer.i"
+	@echo "... report_writer.s"
+	@echo "... simulation_output.o"
+	@echo "... simulation_output.i"
+	@echo "... simulation_output.s"
 .PHONY : help
 
 

@@ -126,6 +126,92 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+src/riccati/CMakeFiles/tumbledock_riccati.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/riccati/CMakeFiles/tumbledock_riccati.dir/rule
+.PHONY : src/riccati/CMakeFiles/tumbledock_riccati.dir/rule
+
+# Convenience name for target.
+tumbledock_riccati: src/riccati/CMakeFiles/tumbledock_riccati.dir/rule
+.PHONY : tumbledock_riccati
+
+# fast build rule for target.
+tumbledock_riccati/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/build
+.PHONY : tumbledock_riccati/fast
+
+care.o: care.cpp.o
+.PHONY : care.o
+
+# target to build an object file
+care.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care.cpp.o
+.PHONY : care.cpp.o
+
+care.i: care.cpp.i
+.PHONY : care.i
+
+# target to preprocess a source file
+care.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care.cpp.i
+.PHONY : care.cpp.i
+
+care.s: care.cpp.s
+.PHONY : care.s
+
+# target to generate assembly for a file
+care.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care.cpp.s
+.PHONY : care.cpp.s
+
+care_doubling.o: care_doubling.cpp.o
+.PHONY : care_doubling.o
+
+# target to build an object file
+care_doubling.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care_doubling.cpp.o
+.PHONY : care_doubling.cpp.o
+
+care_doubling.i: care_doubling.cpp.i
+.PHONY : care_doubling.i
+
+# target to preprocess a source file
+care_doubling.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care_doubling.cpp.i
+.PHONY : care_doubling.cpp.i
+
+care_doubling.s: care_doubling.cpp.s
+.PHONY : care_doubling.s
+
+# target to generate assembly for a file
+care_doubling.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care_doubling.cpp.s
+.PHONY : care_doubling.cpp.s
+
+care_schur.o: care_schur.cpp.o
+.PHONY : care_schur.o
+
+# target to build an object file
+care_schur.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care_schur.cpp.o
+.PHONY : care_schur.cpp.o
+
+care_schur.i: care_schur.cpp.i
+.PHONY : care_schur.i
+
+# target to preprocess a source file
+care_schur.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care_schur.cpp.i
+.PHONY : care_schur.cpp.i
+
+care_schur.s: care_schur.cpp.s
+.PHONY : care_schur.s
+
+# target to generate assembly for a file
+care_schur.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/riccati/CMakeFiles/tumbledock_riccati.dir/build.make src/riccati/CMakeFiles/tumbledock_riccati.dir/care_schur.cpp.s
+.PHONY : care_schur.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +221,16 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... tumbledock_riccati"
+	@echo "... care.o"
+	@echo "... care.i"
+	@echo "... care.s"
+	@echo "... care_doubling.o"
+	@echo "... care_doubling.i"
+	@echo "... care_doubling.s"
+	@echo "... care_schur.o"
+	@echo "... care_schur.i"
+	@echo "... care_schur.s"
 .PHONY : help
 
 

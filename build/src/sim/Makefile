@@ -126,6 +126,44 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+src/sim/CMakeFiles/tumbledock_sim.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/sim/CMakeFiles/tumbledock_sim.dir/rule
+.PHONY : src/sim/CMakeFiles/tumbledock_sim.dir/rule
+
+# Convenience name for target.
+tumbledock_sim: src/sim/CMakeFiles/tumbledock_sim.dir/rule
+.PHONY : tumbledock_sim
+
+# fast build rule for target.
+tumbledock_sim/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/sim/CMakeFiles/tumbledock_sim.dir/build.make src/sim/CMakeFiles/tumbledock_sim.dir/build
+.PHONY : tumbledock_sim/fast
+
+simulation.o: simulation.cpp.o
+.PHONY : simulation.o
+
+# target to build an object file
+simulation.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/sim/CMakeFiles/tumbledock_sim.dir/build.make src/sim/CMakeFiles/tumbledock_sim.dir/simulation.cpp.o
+.PHONY : simulation.cpp.o
+
+simulation.i: simulation.cpp.i
+.PHONY : simulation.i
+
+# target to preprocess a source file
+simulation.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/sim/CMakeFiles/tumbledock_sim.dir/build.make src/sim/CMakeFiles/tumbledock_sim.dir/simulation.cpp.i
+.PHONY : simulation.cpp.i
+
+simulation.s: simulation.cpp.s
+.PHONY : simulation.s
+
+# target to generate assembly for a file
+simulation.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/sim/CMakeFiles/tumbledock_sim.dir/build.make src/sim/CMakeFiles/tumbledock_sim.dir/simulation.cpp.s
+.PHONY : simulation.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +173,10 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... tumbledock_sim"
+	@echo "... simulation.o"
+	@echo "... simulation.i"
+	@echo "... simulation.s"
 .PHONY : help
 
 

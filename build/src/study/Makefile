@@ -126,6 +126,140 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+src/study/CMakeFiles/tumbledock_study.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 src/study/CMakeFiles/tumbledock_study.dir/rule
+.PHONY : src/study/CMakeFiles/tumbledock_study.dir/rule
+
+# Convenience name for target.
+tumbledock_study: src/study/CMakeFiles/tumbledock_study.dir/rule
+.PHONY : tumbledock_study
+
+# fast build rule for target.
+tumbledock_study/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/build
+.PHONY : tumbledock_study/fast
+
+json_io.o: json_io.cpp.o
+.PHONY : json_io.o
+
+# target to build an object file
+json_io.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/json_io.cpp.o
+.PHONY : json_io.cpp.o
+
+json_io.i: json_io.cpp.i
+.PHONY : json_io.i
+
+# target to preprocess a source file
+json_io.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/json_io.cpp.i
+.PHONY : json_io.cpp.i
+
+json_io.s: json_io.cpp.s
+.PHONY : json_io.s
+
+# target to generate assembly for a file
+json_io.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/json_io.cpp.s
+.PHONY : json_io.cpp.s
+
+schema_validation.o: schema_validation.cpp.o
+.PHONY : schema_validation.o
+
+# target to build an object file
+schema_validation.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/schema_validation.cpp.o
+.PHONY : schema_validation.cpp.o
+
+schema_validation.i: schema_validation.cpp.i
+.PHONY : schema_validation.i
+
+# target to preprocess a source file
+schema_validation.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/schema_validation.cpp.i
+.PHONY : schema_validation.cpp.i
+
+schema_validation.s: schema_validation.cpp.s
+.PHONY : schema_validation.s
+
+# target to generate assembly for a file
+schema_validation.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/schema_validation.cpp.s
+.PHONY : schema_validation.cpp.s
+
+simulation_spec.o: simulation_spec.cpp.o
+.PHONY : simulation_spec.o
+
+# target to build an object file
+simulation_spec.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/simulation_spec.cpp.o
+.PHONY : simulation_spec.cpp.o
+
+simulation_spec.i: simulation_spec.cpp.i
+.PHONY : simulation_spec.i
+
+# target to preprocess a source file
+simulation_spec.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/simulation_spec.cpp.i
+.PHONY : simulation_spec.cpp.i
+
+simulation_spec.s: simulation_spec.cpp.s
+.PHONY : simulation_spec.s
+
+# target to generate assembly for a file
+simulation_spec.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/simulation_spec.cpp.s
+.PHONY : simulation_spec.cpp.s
+
+study.o: study.cpp.o
+.PHONY : study.o
+
+# target to build an object file
+study.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/study.cpp.o
+.PHONY : study.cpp.o
+
+study.i: study.cpp.i
+.PHONY : study.i
+
+# target to preprocess a source file
+study.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/study.cpp.i
+.PHONY : study.cpp.i
+
+study.s: study.cpp.s
+.PHONY : study.s
+
+# target to generate assembly for a file
+study.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/study.cpp.s
+.PHONY : study.cpp.s
+
+study_reader.o: study_reader.cpp.o
+.PHONY : study_reader.o
+
+# target to build an object file
+study_reader.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/study_reader.cpp.o
+.PHONY : study_reader.cpp.o
+
+study_reader.i: study_reader.cpp.i
+.PHONY : study_reader.i
+
+# target to preprocess a source file
+study_reader.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/study_reader.cpp.i
+.PHONY : study_reader.cpp.i
+
+study_reader.s: study_reader.cpp.s
+.PHONY : study_reader.s
+
+# target to generate assembly for a file
+study_reader.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f src/study/CMakeFiles/tumbledock_study.dir/build.make src/study/CMakeFiles/tumbledock_study.dir/study_reader.cpp.s
+.PHONY : study_reader.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +269,22 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... tumbledock_study"
+	@echo "... json_io.o"
+	@echo "... json_io.i"
+	@echo "... json_io.s"
+	@echo "... schema_validation.o"
+	@echo "... schema_validation.i"
+	@echo "... schema_validation.s"
+	@echo "... simulation_spec.o"
+	@echo "... simulation_spec.i"
+	@echo "... simulation_spec.s"
+	@echo "... study.o"
+	@echo "... study.i"
+	@echo "... study.s"
+	@echo "... study_reader.o"
+	@echo "... study_reader.i"
+	@echo "... study_reader.s"
 .PHONY : help
 
 

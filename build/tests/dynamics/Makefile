@@ -126,6 +126,158 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/rule
+.PHONY : tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/rule
+
+# Convenience name for target.
+dynamics_kepler_orbit_test: tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/rule
+.PHONY : dynamics_kepler_orbit_test
+
+# fast build rule for target.
+dynamics_kepler_orbit_test/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/build
+.PHONY : dynamics_kepler_orbit_test/fast
+
+# Convenience name for target.
+tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/rule
+.PHONY : tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/rule
+
+# Convenience name for target.
+dynamics_relative_translation_test: tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/rule
+.PHONY : dynamics_relative_translation_test
+
+# fast build rule for target.
+dynamics_relative_translation_test/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/build
+.PHONY : dynamics_relative_translation_test/fast
+
+# Convenience name for target.
+tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/rule
+.PHONY : tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/rule
+
+# Convenience name for target.
+dynamics_rigid_body_test: tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/rule
+.PHONY : dynamics_rigid_body_test
+
+# fast build rule for target.
+dynamics_rigid_body_test/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/build
+.PHONY : dynamics_rigid_body_test/fast
+
+# Convenience name for target.
+tests/dynamics/CMakeFiles/dynamics_plant_test.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/dynamics/CMakeFiles/dynamics_plant_test.dir/rule
+.PHONY : tests/dynamics/CMakeFiles/dynamics_plant_test.dir/rule
+
+# Convenience name for target.
+dynamics_plant_test: tests/dynamics/CMakeFiles/dynamics_plant_test.dir/rule
+.PHONY : dynamics_plant_test
+
+# fast build rule for target.
+dynamics_plant_test/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_plant_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_plant_test.dir/build
+.PHONY : dynamics_plant_test/fast
+
+kepler_orbit_test.o: kepler_orbit_test.cpp.o
+.PHONY : kepler_orbit_test.o
+
+# target to build an object file
+kepler_orbit_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/kepler_orbit_test.cpp.o
+.PHONY : kepler_orbit_test.cpp.o
+
+kepler_orbit_test.i: kepler_orbit_test.cpp.i
+.PHONY : kepler_orbit_test.i
+
+# target to preprocess a source file
+kepler_orbit_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/kepler_orbit_test.cpp.i
+.PHONY : kepler_orbit_test.cpp.i
+
+kepler_orbit_test.s: kepler_orbit_test.cpp.s
+.PHONY : kepler_orbit_test.s
+
+# target to generate assembly for a file
+kepler_orbit_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_kepler_orbit_test.dir/kepler_orbit_test.cpp.s
+.PHONY : kepler_orbit_test.cpp.s
+
+plant_test.o: plant_test.cpp.o
+.PHONY : plant_test.o
+
+# target to build an object file
+plant_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_plant_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_plant_test.dir/plant_test.cpp.o
+.PHONY : plant_test.cpp.o
+
+plant_test.i: plant_test.cpp.i
+.PHONY : plant_test.i
+
+# target to preprocess a source file
+plant_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_plant_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_plant_test.dir/plant_test.cpp.i
+.PHONY : plant_test.cpp.i
+
+plant_test.s: plant_test.cpp.s
+.PHONY : plant_test.s
+
+# target to generate assembly for a file
+plant_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_plant_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_plant_test.dir/plant_test.cpp.s
+.PHONY : plant_test.cpp.s
+
+relative_translation_test.o: relative_translation_test.cpp.o
+.PHONY : relative_translation_test.o
+
+# target to build an object file
+relative_translation_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/relative_translation_test.cpp.o
+.PHONY : relative_translation_test.cpp.o
+
+relative_translation_test.i: relative_translation_test.cpp.i
+.PHONY : relative_translation_test.i
+
+# target to preprocess a source file
+relative_translation_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/relative_translation_test.cpp.i
+.PHONY : relative_translation_test.cpp.i
+
+relative_translation_test.s: relative_translation_test.cpp.s
+.PHONY : relative_translation_test.s
+
+# target to generate assembly for a file
+relative_translation_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_relative_translation_test.dir/relative_translation_test.cpp.s
+.PHONY : relative_translation_test.cpp.s
+
+rigid_body_test.o: rigid_body_test.cpp.o
+.PHONY : rigid_body_test.o
+
+# target to build an object file
+rigid_body_test.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/rigid_body_test.cpp.o
+.PHONY : rigid_body_test.cpp.o
+
+rigid_body_test.i: rigid_body_test.cpp.i
+.PHONY : rigid_body_test.i
+
+# target to preprocess a source file
+rigid_body_test.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/rigid_body_test.cpp.i
+.PHONY : rigid_body_test.cpp.i
+
+rigid_body_test.s: rigid_body_test.cpp.s
+.PHONY : rigid_body_test.s
+
+# target to generate assembly for a file
+rigid_body_test.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/build.make tests/dynamics/CMakeFiles/dynamics_rigid_body_test.dir/rigid_body_test.cpp.s
+.PHONY : rigid_body_test.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +287,22 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... dynamics_kepler_orbit_test"
+	@echo "... dynamics_plant_test"
+	@echo "... dynamics_relative_translation_test"
+	@echo "... dynamics_rigid_body_test"
+	@echo "... kepler_orbit_test.o"
+	@echo "... kepler_orbit_test.i"
+	@echo "... kepler_orbit_test.s"
+	@echo "... plant_test.o"
+	@echo "... plant_test.i"
+	@echo "... plant_test.s"
+	@echo "... relative_translation_test.o"
+	@echo "... relative_translation_test.i"
+	@echo "... relative_translation_test.s"
+	@echo "... rigid_body_test.o"
+	@echo "... rigid_body_test.i"
+	@echo "... rigid_body_test.s"
 .PHONY : help
 
 
