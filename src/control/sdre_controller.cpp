@@ -1,11 +1,13 @@
 #include "control/sdre_controller.h"
 
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/error.h"
+#include "math/rk4.h"
 
 namespace tumbledock::control {
 namespace {
@@ -29,6 +31,10 @@ void CheckWeights(const SdreSettings& settings) {
        << settings.R.diagonal().transpose() << "]";
     issues.push_back({"", "", os.str()});
   }
+  if (!(settings.hold_period >= 0.0) || !std::isfinite(settings.hold_period)) {
+    issues.push_back({"", "", "SDRE hold_period must be finite and ≥ 0 s, got " +
+                                  std::to_string(settings.hold_period)});
+  }
   if (!settings.assumed_thrust_offset_C.allFinite()) {
     issues.push_back({"", "", "assumed thrust offset d̂_C must be finite"});
   }
@@ -50,7 +56,23 @@ SdcParameters MakeParameters(const dynamics::Plant& plant, bool coupled_input) {
   return p;
 }
 
+// The believed plant carries the misalignment the controller assumes (used by Predict).
+dynamics::PlantModel WithAssumedOffset(dynamics::PlantModel model, const SdreSettings& settings) {
+  model.chaser.thrust_offset_C = settings.assumed_thrust_offset_C;
+  return model;
+}
+
 }  // namespace
+
+const char* ToString(CouplingTreatment treatment) {
+  switch (treatment) {
+    case CouplingTreatment::kCancelWithThrust:
+      return "cancel_with_thrust";
+    case CouplingTreatment::kInRiccati:
+      return "in_riccati";
+  }
+  return "unknown";
+}
 
 SdreSettings DefaultSdreSettings(const dynamics::PlantModel& believed) {
   SdreSettings s;
@@ -59,7 +81,7 @@ SdreSettings DefaultSdreSettings(const dynamics::PlantModel& believed) {
 }
 
 SdreController::SdreController(const dynamics::PlantModel& believed, const SdreSettings& settings)
-    : believed_(believed), settings_(settings) {
+    : believed_(WithAssumedOffset(believed, settings)), settings_(settings) {
   CheckWeights(settings_);
   R_inv_ = settings_.R.llt().solve(Matrix6d::Identity());
   R_inv_ = 0.5 * (R_inv_ + R_inv_.transpose()).eval();
@@ -77,6 +99,38 @@ Vector12d SdreController::RelativeState(double t, const dynamics::PlantState& st
 
 SdcModel SdreController::Factorise(double t, const dynamics::PlantState& state) const {
   return FactoriseSdc(parameters_, Kinematics(t, state), state.h_w_C);
+}
+
+Matrix12x6d SdreController::DesignInputMatrix(const SdcModel& model) const {
+  Matrix12x6d B = model.B;
+  if (settings_.coupling == CouplingTreatment::kCancelWithThrust) {
+    B.block<3, 3>(kStateV, kInputTorque).setZero();
+  }
+  return B;
+}
+
+Vector6d SdreController::PhysicalInput(const SdcModel& model, const Vector6d& v) const {
+  Vector6d u = v;
+  if (settings_.coupling == CouplingTreatment::kCancelWithThrust) {
+    // B·T·v = B_d·v: the thrust takes over the grip-point acceleration the torque causes.
+    u.segment<3>(kInputForce).noalias() -=
+        parameters_.mass * (model.B.block<3, 3>(kStateV, kInputTorque) *
+                            v.segment<3>(kInputTorque));
+  }
+  return u;
+}
+
+dynamics::PlantState SdreController::Predict(double t, const dynamics::PlantState& state,
+                                             const dynamics::ActuatorCommand& command,
+                                             double dt) const {
+  const auto f = [&](double tt, const dynamics::PlantVector& xx) {
+    return believed_.Derivative(tt, xx, command);
+  };
+  dynamics::PlantState out =
+      dynamics::PlantState::Unpack(math::Rk4Step(f, t, state.Pack(), dt));
+  out.q_DI.normalize();
+  out.q_CI.normalize();
+  return out;
 }
 
 Vector6d SdreController::Feedforward(const SdcModel& model) const {
@@ -114,8 +168,9 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
     return step;
   }
 
+  const Matrix12x6d B_design = DesignInputMatrix(model);
   const riccati::CareResult<12> care =
-      riccati::SolveCare<12, 6>(model.A, model.B, settings_.Q, settings_.R, settings_.care);
+      riccati::SolveCare<12, 6>(model.A, B_design, settings_.Q, settings_.R, settings_.care);
   step.care_status = care.status;
   step.care_method = care.method;
   step.care_fell_back = care.fell_back;
@@ -124,7 +179,7 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
   step.care_max_closed_loop_real_part = care.max_closed_loop_real_part;
 
   if (care.ok() && care.P.allFinite()) {
-    step.gain.noalias() = R_inv_ * (model.B.transpose() * care.P);
+    step.gain.noalias() = R_inv_ * (B_design.transpose() * care.P);
     step.gain_valid = step.gain.allFinite();
   }
   if (!step.gain_valid) {
@@ -136,9 +191,25 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
     }
   }
 
-  step.u = step.u_ff;
-  if (step.gain_valid) step.u.noalias() -= step.gain * model.x;
+  Vector6d u_fb = Vector6d::Zero();
+  if (step.gain_valid) u_fb = PhysicalInput(model, -(step.gain * model.x));
+  step.u = step.u_ff + u_fb;
   step.command = CommandFromInput(k, step.u);
+
+  if (settings_.feedforward && settings_.hold_period > 0.0) {
+    // Hold-aware feedforward: the exogenous terms at the middle of the hold, on the state the
+    // believed plant reaches under this command; the feedback part stays that of x(t).
+    const double half = 0.5 * settings_.hold_period;
+    const dynamics::PlantState mid = Predict(t, state, step.command, half);
+    const RelativeKinematics k_mid = Kinematics(t + half, mid);
+    const SdcModel model_mid = FactoriseSdc(parameters_, k_mid, mid.h_w_C);
+    const Vector6d u_ff_mid = FeedforwardInput(parameters_, model_mid);
+    if (u_ff_mid.allFinite() && k_mid.R_OC.allFinite()) {
+      step.u_ff = u_ff_mid;
+      step.u = step.u_ff + u_fb;
+      step.command = CommandFromInput(k_mid, step.u);
+    }
+  }
   return step;
 }
 

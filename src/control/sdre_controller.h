@@ -24,12 +24,35 @@
 
 namespace tumbledock::control {
 
+/// How the wheel-torque → grip-point coupling B_ρ̇τ = R_OC·[P_C×]·I_C⁻¹ is treated when
+/// coupled_input is true (docs/sdre.md, "The coupled input block").
+enum class CouplingTreatment {
+  /// The thrusters cancel it: the design input is v = [τ', F_O + m·B_ρ̇τ·τ'] (the net force on
+  /// the grip point), whose input matrix is block-diagonal and exact; the Riccati design cannot
+  /// then "translate" the grip point by spinning the chaser, an effect that the SDC model sees as
+  /// sustained but that is bounded by 2|P_C| in reality. The default.
+  kCancelWithThrust,
+  /// B_ρ̇τ enters the Riccati design (u = [τ', F_O]); exact model, but with the paper's weights
+  /// torque is ≈ 10³× cheaper than thrust for moving the grip point and the design exploits it
+  /// (hundreds of newtons in the nominal case). For studies of that effect.
+  kInRiccati,
+};
+const char* ToString(CouplingTreatment treatment);
+
 struct SdreSettings {
   Matrix12d Q = DefaultStateWeight();
   Matrix6d R = DefaultControlWeight();    ///< diag(R̃·I3, R_F·I3) by default (sdre_weights.h)
   bool feedforward = true;               ///< cancel d(x,t) (false: pure feedback, for tests)
   bool coupled_input = true;             ///< B carries the wheel-torque → grip-point coupling
+  CouplingTreatment coupling = CouplingTreatment::kCancelWithThrust;  ///< when coupled_input
   Vector3d assumed_thrust_offset_C = Vector3d::Zero();  ///< d̂_C the controller compensates [m]
+  /// Zero-order-hold period T the command will be held for [s] (the runner's control period).
+  /// When > 0 the feedforward is evaluated at the middle of the hold, t + T/2, on the state
+  /// predicted by the believed plant (one RK4 step with this step's command), and F_O is turned
+  /// into the body-fixed F_C with the attitude predicted there: the terms it cancels rotate with
+  /// the debris (≈ 0.43 rad/s nominal), and holding their value at t would leave an O(T) lag
+  /// (docs/sdre.md, "Zero-order hold"). 0: everything at t.
+  double hold_period = 0.1;
   riccati::CareOptions care;
 };
 
@@ -47,9 +70,12 @@ struct ControlStep {
   int care_iterations = 0;
   double care_max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·K) of this solve [1/s]
   Vector6d u = Vector6d::Zero();      ///< [τ' (N·m, C), F_O (N, O)] actually commanded
-  Vector6d u_ff = Vector6d::Zero();   ///< its feedforward part (zero without feedforward)
-  /// K = R⁻¹·Bᵀ·P used for the feedback −K·x: this step's when the solve succeeded, else the
-  /// previous step's (see Compute); zero when gain_valid is false (feedforward only).
+  Vector6d u_ff = Vector6d::Zero();   ///< its feedforward part (zero without feedforward),
+                                      ///< at t + T/2 when hold_period > 0
+  /// K = R⁻¹·B_dᵀ·P of the design input matrix B_d used for the feedback: u = u_ff − T·K·x,
+  /// with T = I except under kCancelWithThrust, where B_d has B_ρ̇τ = 0 and T adds
+  /// −m·B_ρ̇τ·τ' to F_O. This step's when the solve succeeded, else the previous step's (see
+  /// Compute); zero when gain_valid is false (feedforward only).
   Matrix6x12d gain = Matrix6x12d::Zero();
   bool gain_valid = false;
   bool gain_from_previous = false;    ///< the solve failed and the previous gain was reused
@@ -58,8 +84,10 @@ struct ControlStep {
 
 class SdreController {
  public:
-  /// `believed` is the plant model the controller designs with (may differ from the truth).
-  /// Throws ConfigError when R is not symmetric positive definite or Q not symmetric.
+  /// `believed` is the plant model the controller designs with (may differ from the truth);
+  /// its thrust offset is replaced by settings.assumed_thrust_offset_C (the controller's one
+  /// belief about the misalignment). Throws ConfigError when R is not symmetric positive
+  /// definite, Q not symmetric, or hold_period negative.
   SdreController(const dynamics::PlantModel& believed, const SdreSettings& settings);
 
   /// The 12-state of the controller from the absolute plant state at time t.
@@ -71,8 +99,20 @@ class SdreController {
   /// A(x,t), B(x,t), d(x,t) at the plant state (documented in docs/sdre.md).
   SdcModel Factorise(double t, const dynamics::PlantState& state) const;
 
+  /// The believed plant state at t + dt under a held command (one RK4 step, quaternions
+  /// renormalised): the controller's prediction over the hold.
+  dynamics::PlantState Predict(double t, const dynamics::PlantState& state,
+                               const dynamics::ActuatorCommand& command, double dt) const;
+
   /// The feedforward u_ff (B·u_ff = −d) of a model from Factorise.
   Vector6d Feedforward(const SdcModel& model) const;
+
+  /// The input matrix the Riccati design uses: model.B, with B_ρ̇τ removed under
+  /// kCancelWithThrust (and already absent without coupled_input).
+  Matrix12x6d DesignInputMatrix(const SdcModel& model) const;
+
+  /// Physical input of a design input: T·v (see ControlStep::gain).
+  Vector6d PhysicalInput(const SdcModel& model, const Vector6d& v) const;
 
   /// One control step. A failed Riccati solve is reported in the result; the command is then
   /// the feedforward alone (or zero without feedforward), never NaN.

@@ -1,0 +1,98 @@
+// Closed-loop capture of the MODEL.md nominal case with the default weights (Q = I12,
+// R = diag(150·I3, R_F·I3)), 10 Hz zero-order hold, RK4 of the truth plant: the full controller
+// (feedforward + SDRE feedback, misalignment compensated) captures; pure feedback leaves a
+// standing offset and never captures (the debris' grip point keeps moving at x = 0).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "closed_loop.h"
+#include "control/sdre_controller.h"
+#include "control_test_support.h"
+
+namespace tumbledock::control {
+namespace {
+
+using testing::ClosedLoopSettings;
+using testing::NominalInitialState;
+using testing::NominalPlantModel;
+using testing::RunClosedLoop;
+
+// The translational loop's time constant with R_F = kDefaultThrustWeight is ≈ 1/(ζ·ω_n) ≈ 35 s
+// (docs/sdre.md): closing 115 m to 1 cm takes ≈ ln(1e4)·35 ≈ 330 s. Capture must come well
+// within this limit.
+constexpr double kCaptureDeadline = 600.0;  // [s]
+// "A plausible few-newton level": the ≈ 6.5 N of circling the debris plus the approach.
+constexpr double kMaxThrustAxis = 15.0;     // [N] per C axis
+// Pure feedback: the grip point, left to drift by ≈ 0.13 m/s² at x = 0, stays this far away.
+constexpr double kStandingOffset = 0.05;    // [m]
+
+TEST(Capture, FullControllerCapturesTheNominalCase) {
+  const dynamics::PlantModel model = NominalPlantModel();
+  const dynamics::Plant plant(model);
+  const SdreController controller(model, DefaultSdreSettings(model));
+  ClosedLoopSettings cfg;
+  cfg.duration = kCaptureDeadline;
+  const testing::ClosedLoopResult r =
+      RunClosedLoop(plant, controller, NominalInitialState(plant), cfg);
+  std::printf("full controller: captured %d at %.1f s, peak |F_C,i| %.2f N (|F| %.2f N), "
+              "peak |τ_w,i| %.3f N·m, peak |h_w| %.3f N·m·s, Δv %.2f m/s, CARE failures %d\n",
+              r.captured ? 1 : 0, r.capture_time, r.peak_thrust_axis, r.peak_thrust_norm,
+              r.peak_wheel_torque, r.peak_wheel_momentum, r.delta_v, r.care_failures);
+  std::printf("  final: distance %.3e m, speed %.3e m/s, attitude %.3e deg, rate %.3e deg/s\n",
+              r.final_distance, r.final_speed, r.final_attitude * kRadToDeg,
+              r.final_rate * kRadToDeg);
+  EXPECT_TRUE(r.finite);
+  EXPECT_TRUE(r.captured) << "final distance " << r.final_distance << " m, speed "
+                          << r.final_speed << " m/s, attitude " << r.final_attitude * kRadToDeg
+                          << " deg, rate " << r.final_rate * kRadToDeg << " deg/s";
+  EXPECT_LT(r.capture_time, kCaptureDeadline);
+  EXPECT_LT(r.peak_thrust_axis, kMaxThrustAxis);
+  EXPECT_EQ(r.care_failures, 0);
+  std::printf("  wheel momentum at capture %.3f N·m·s (|I_C·w_DI| = %.3f: the rest is the "
+              "misalignment torque's load)\n",
+              r.final_state.h_w_C.norm(),
+              (model.chaser.inertia_C * NominalInitialState(plant).w_DI_D).norm());
+}
+
+TEST(Capture, WithoutMisalignmentTheWheelsEndAtTheDebrisMomentum) {
+  // No external torque: the chaser's total momentum stays zero, so once it turns with the debris
+  // h_w = −I_C·w_CI and |h_w| = |I_C·w_DI| (MODEL.md's physical bound).
+  dynamics::PlantModel model = NominalPlantModel();
+  model.chaser.thrust_offset_C.setZero();
+  const dynamics::Plant plant(model);
+  const SdreController controller(model, DefaultSdreSettings(model));
+  ClosedLoopSettings cfg;
+  cfg.duration = kCaptureDeadline;
+  const testing::ClosedLoopResult r =
+      RunClosedLoop(plant, controller, NominalInitialState(plant), cfg);
+  ASSERT_TRUE(r.captured);
+  const double bound = (model.chaser.inertia_C * NominalInitialState(plant).w_DI_D).norm();
+  // At capture the relative rate is < 0.05 deg/s: |Δh| ≤ |I_C|·0.05 deg/s ≈ 2e-3 N·m·s.
+  const double tolerance = 2.2 * 0.05 * kDegToRad;
+  EXPECT_NEAR(r.final_state.h_w_C.norm(), bound, tolerance);
+  std::printf("no misalignment: captured at %.1f s, |h_w| %.4f vs |I_C·w_DI| %.4f, peak %.3f\n",
+              r.capture_time, r.final_state.h_w_C.norm(), bound, r.peak_wheel_momentum);
+}
+
+TEST(Capture, PureFeedbackLeavesAStandingOffset) {
+  const dynamics::PlantModel model = NominalPlantModel();
+  const dynamics::Plant plant(model);
+  SdreSettings settings = DefaultSdreSettings(model);
+  settings.feedforward = false;
+  const SdreController controller(model, settings);
+  ClosedLoopSettings cfg;
+  cfg.duration = kCaptureDeadline;
+  const testing::ClosedLoopResult r =
+      RunClosedLoop(plant, controller, NominalInitialState(plant), cfg);
+  std::printf("pure feedback: captured %d, last 10%%: grip distance in [%.3f, %.3f] m, "
+              "attitude %.3f deg, rate %.4f deg/s\n",
+              r.captured ? 1 : 0, r.tail_min_distance, r.tail_max_distance,
+              r.final_attitude * kRadToDeg, r.final_rate * kRadToDeg);
+  EXPECT_TRUE(r.finite);
+  EXPECT_FALSE(r.captured);
+  EXPECT_GT(r.tail_min_distance, kStandingOffset);
+}
+
+}  // namespace
+}  // namespace tumbledock::control
