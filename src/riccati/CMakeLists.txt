@@ -1,1 +1,4 @@
-# src/riccati: see STYLE.md for its place in the layering
+# src/riccati: algebraic Riccati solvers (see care.h, docs/riccati.md).
+tumbledock_add_library(riccati
+  SOURCES care.cpp care_schur.cpp care_doubling.cpp
+  DEPS tumbledock::core tumbledock::math tumbledock::lapacke)

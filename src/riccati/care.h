@@ -5,6 +5,32 @@
 /// Requires (A, B) stabilisable, (Q, A) detectable, Q = Qᵀ ⪰ 0, R = Rᵀ ≻ 0.
 /// "No stabilising solution" is a result (status), never an exception and never a silent
 /// wrong P. Nothing here knows about spacecraft.
+///
+/// Notation: G = B·R⁻¹·Bᵀ (formed as Wᵀ·W with W = L⁻¹·Bᵀ, R = L·Lᵀ Cholesky, so G = Gᵀ ⪰ 0),
+/// Hamiltonian H = [A, −G; −Q, −Aᵀ] (2n×2n). A stabilising solution exists iff H has no
+/// eigenvalue on the imaginary axis and its n-dimensional stable invariant subspace
+/// span[X1; X2] has X1 invertible; then P = X2·X1⁻¹. H has exactly n (not 2n) eigenvalues
+/// with Re λ < 0: its spectrum is symmetric about the imaginary axis.
+///
+/// Methods (docs/riccati.md):
+///  * Schur: H is scaled (P = ρ·P̃ balances ‖Q‖ and ‖G‖; optionally a symplectic diagonal
+///    similarity diag(D, D⁻¹) balances rows/columns), LAPACK `dgees` (LAPACKE_dgees_work,
+///    caller-provided workspace, no allocation) computes the real Schur form ordered with
+///    Re λ < 0 first, X1ᵀ·P̃ᵀ = X2ᵀ is solved by LU with partial pivoting (Eigen), P is
+///    symmetrised and unscaled. The closed-loop spectrum is the selected part of the Schur form.
+///  * Doubling (SDA-1, Chu/Fan/Lin 2005): Cayley transform with shift γ > 0,
+///      A_γ = A − γI,  V = A_γ + G·A_γ⁻ᵀ·Q,
+///      E₀ = I + 2γ·V⁻¹,  G₀ = 2γ·A_γ⁻¹·G·V⁻ᵀ,  H₀ = 2γ·V⁻ᵀ·Q·A_γ⁻¹,
+///      E_{k+1} = E_k (I + G_k H_k)⁻¹ E_k,
+///      G_{k+1} = G_k + E_k (I + G_k H_k)⁻¹ G_k E_kᵀ,
+///      H_{k+1} = H_k + E_kᵀ H_k (I + G_k H_k)⁻¹ E_k  →  P (quadratically),
+///    all fixed-size Eigen (LU with partial pivoting), no LAPACK, no allocation.
+///  * Block split: exactly block-diagonal (A, B, Q, R) with leading blocks n/2 × m/2 are
+///    solved as two independent CAREs (recursively), P = diag(P1, P2).
+/// Diagnostics for every solve: relative residual (see CareOptions::residual_tolerance) and
+/// max Re λ(A − G·P) of the returned P (Eigen's real Schur form of the n×n closed loop,
+/// eigenvalues only).
+/// Thread safety: all functions are reentrant (no static state).
 #include <Eigen/Dense>
 
 namespace tumbledock::riccati {
@@ -12,7 +38,8 @@ namespace tumbledock::riccati {
 enum class CareStatus {
   kSuccess,                ///< P stabilising, residual below tolerance
   kNoStabilisingSolution,  ///< Hamiltonian has eigenvalues on/near the imaginary axis, or Y singular
-  kNotConverged,           ///< an iterative method hit its iteration limit (fast path only)
+  kNotConverged,           ///< an iterative method hit its iteration limit, diverged or reached
+                           ///< a non-stabilising solution (fast path; or dgees QR failure)
   kResidualTooLarge,       ///< a P was found but its residual exceeds the tolerance
   kInvalidInput,           ///< non-finite entries, R not positive definite, ...
 };
@@ -27,7 +54,9 @@ const char* ToString(CareStatus status);
 const char* ToString(CareMethod method);
 
 struct CareOptions {
-  /// Accept a solution when ‖AᵀP+PA−PBR⁻¹BᵀP+Q‖_F / max(‖Q‖_F, tiny) is below this.
+  /// Accept a solution when ‖AᵀP+PA−PBR⁻¹BᵀP+Q‖_F / max(‖Q‖_F, floor) is below this, where
+  /// floor = 1e-3·(2‖PA‖_F + ‖PGP‖_F) (so Q = 0 does not divide by zero; for any Q that is not
+  /// tiny against the terms of the equation the denominator is ‖Q‖_F).
   double residual_tolerance = 1e-10;
   /// Doubling stops when the relative change of its iterate falls below this.
   double doubling_tolerance = 1e-14;
@@ -35,7 +64,17 @@ struct CareOptions {
   bool allow_fast_path = true;    ///< try SDA first, fall back to Schur on failure
   bool allow_block_split = true;  ///< split exactly block-diagonal problems
   /// Size of the leading diagonal block for block splitting (0: detect automatically).
+  /// Only split_size == n/2 (with m/2 inputs) is supported; other values disable splitting.
   int split_size = 0;
+  /// Cayley shift γ > 0 of the doubling method [1/s] (0: automatic, γ = geometric mean of
+  /// |λ(H)| = |det H|^(1/2n), clipped to [1e-6, 1]·‖H‖_F, with a norm fallback).
+  double doubling_shift = 0.0;
+  /// Schur: eigenvalues with |Re λ| ≤ this·‖H‖_F count as on the imaginary axis (no
+  /// stabilising solution). Rounding moves a double eigenvalue on the axis by ≈ √ε·‖H‖.
+  double imaginary_axis_tolerance = 1e-8;
+  /// Schur: X1 with reciprocal condition estimate below this counts as singular.
+  double min_x1_rcond = 1e-13;
+  bool schur_balance = true;  ///< Schur: symplectic diagonal balancing of H (besides ρ)
 };
 
 template <int N>
@@ -45,8 +84,10 @@ struct CareResult {
   CareMethod method = CareMethod::kSchur;  ///< method that produced P
   bool fell_back = false;                  ///< the fast path failed and Schur was used
   double relative_residual = 0.0;          ///< as defined in CareOptions
-  int iterations = 0;                      ///< doubling iterations (0 for a direct method)
+  int iterations = 0;  ///< doubling iterations spent, also by a failed fast path (0: Schur only)
   double max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·R⁻¹·Bᵀ·P) [1/s]
+  double doubling_shift = 0.0;             ///< γ used by the doubling method (0 otherwise) [1/s]
+  const char* detail = "";                 ///< why it stopped or failed (static string)
   bool ok() const { return status == CareStatus::kSuccess; }
 };
 

@@ -1,1 +1,15 @@
 # tests for src/riccati
+# SLICOT oracle + SDRE-shaped instance generator, shared by the tests and bench/riccati_bench.
+add_library(tumbledock_riccati_test_support STATIC slicot_oracle.cpp)
+target_include_directories(tumbledock_riccati_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tumbledock_riccati_test_support
+  PUBLIC Eigen3::Eigen
+  PRIVATE ${SLICOT_LIBRARY} LAPACK::LAPACK BLAS::BLAS gfortran)
+tumbledock_target_defaults(tumbledock_riccati_test_support)
+
+tumbledock_add_test(riccati_care_test
+  SOURCES care_test.cpp
+  DEPS tumbledock::riccati tumbledock_riccati_test_support)
+tumbledock_add_test(riccati_care_slicot_test
+  SOURCES care_slicot_test.cpp
+  DEPS tumbledock::riccati tumbledock_riccati_test_support)

@@ -1,0 +1,143 @@
+/// SolveCare: block split when exact, else the doubling fast path checked by its residual,
+/// falling back to the Schur method. See care.h.
+#include "riccati/care.h"
+
+#include <algorithm>
+
+#include "riccati/care_internal.h"
+
+namespace tumbledock::riccati {
+
+const char* ToString(CareStatus status) {
+  switch (status) {
+    case CareStatus::kSuccess:
+      return "success";
+    case CareStatus::kNoStabilisingSolution:
+      return "no stabilising solution";
+    case CareStatus::kNotConverged:
+      return "not converged";
+    case CareStatus::kResidualTooLarge:
+      return "residual too large";
+    case CareStatus::kInvalidInput:
+      return "invalid input";
+  }
+  return "unknown";
+}
+
+const char* ToString(CareMethod method) {
+  switch (method) {
+    case CareMethod::kSchur:
+      return "schur";
+    case CareMethod::kDoubling:
+      return "doubling";
+    case CareMethod::kBlockSplit:
+      return "block split";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/// Exactly zero off-diagonal blocks of X with leading block K×L.
+template <int Rows, int Cols, int K, int L>
+bool OffDiagonalBlocksZero(const Eigen::Matrix<double, Rows, Cols>& X) {
+  return (X.template topRightCorner<K, Cols - L>().array() == 0.0).all() &&
+         (X.template bottomLeftCorner<Rows - K, L>().array() == 0.0).all();
+}
+
+/// Orders statuses by severity for combining the two halves of a split problem.
+int Severity(CareStatus status) {
+  switch (status) {
+    case CareStatus::kSuccess:
+      return 0;
+    case CareStatus::kResidualTooLarge:
+      return 1;
+    case CareStatus::kNotConverged:
+      return 2;
+    case CareStatus::kNoStabilisingSolution:
+      return 3;
+    case CareStatus::kInvalidInput:
+      return 4;
+  }
+  return 4;
+}
+
+template <int N, int M>
+CareResult<N> SolveUnsplit(const Eigen::Matrix<double, N, N>& A,
+                           const Eigen::Matrix<double, N, M>& B,
+                           const Eigen::Matrix<double, N, N>& Q,
+                           const Eigen::Matrix<double, M, M>& R, const CareOptions& options) {
+  if (!options.allow_fast_path) return SolveCareSchur<N, M>(A, B, Q, R, options);
+  const CareResult<N> fast = SolveCareDoubling<N, M>(A, B, Q, R, options);
+  if (fast.ok() || fast.status == CareStatus::kInvalidInput) return fast;
+  CareResult<N> result = SolveCareSchur<N, M>(A, B, Q, R, options);
+  result.fell_back = true;
+  result.iterations = fast.iterations;
+  return result;
+}
+
+}  // namespace
+
+template <int N, int M>
+CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, M>& B,
+                        const Eigen::Matrix<double, N, N>& Q, const Eigen::Matrix<double, M, M>& R,
+                        const CareOptions& options) {
+  if constexpr (N >= 2 && N % 2 == 0 && M >= 2 && M % 2 == 0) {
+    constexpr int kN1 = N / 2;
+    constexpr int kM1 = M / 2;
+    const bool split_requested = options.split_size == 0 || options.split_size == kN1;
+    if (options.allow_block_split && split_requested && A.allFinite() && B.allFinite() &&
+        Q.allFinite() && R.allFinite() && OffDiagonalBlocksZero<N, N, kN1, kN1>(A) &&
+        OffDiagonalBlocksZero<N, M, kN1, kM1>(B) && OffDiagonalBlocksZero<N, N, kN1, kN1>(Q) &&
+        OffDiagonalBlocksZero<M, M, kM1, kM1>(R)) {
+      const CareResult<kN1> first = SolveCare<kN1, kM1>(
+          A.template topLeftCorner<kN1, kN1>(), B.template topLeftCorner<kN1, kM1>(),
+          Q.template topLeftCorner<kN1, kN1>(), R.template topLeftCorner<kM1, kM1>(), options);
+      const CareResult<kN1> second = SolveCare<kN1, kM1>(
+          A.template bottomRightCorner<kN1, kN1>(), B.template bottomRightCorner<kN1, kM1>(),
+          Q.template bottomRightCorner<kN1, kN1>(), R.template bottomRightCorner<kM1, kM1>(),
+          options);
+      CareResult<N> result;
+      result.method = CareMethod::kBlockSplit;
+      result.P.template topLeftCorner<kN1, kN1>() = first.P;
+      result.P.template bottomRightCorner<kN1, kN1>() = second.P;
+      result.fell_back = first.fell_back || second.fell_back;
+      result.iterations = first.iterations + second.iterations;
+      result.doubling_shift = std::max(first.doubling_shift, second.doubling_shift);
+      const CareResult<kN1>& worse =
+          Severity(second.status) > Severity(first.status) ? second : first;
+      if (worse.status == CareStatus::kInvalidInput) {
+        result.status = worse.status;
+        result.detail = worse.detail;
+        result.P.setZero();
+        return result;
+      }
+      // The residual of the whole problem; the closed-loop spectrum is the union of the halves'.
+      internal::MatN<N> G;
+      internal::MatN<N> Q_sym;
+      internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym);
+      internal::MatN<N> A_closed;
+      result.relative_residual = internal::RelativeResidual<N>(A, G, Q_sym, result.P, A_closed);
+      result.max_closed_loop_real_part =
+          std::max(first.max_closed_loop_real_part, second.max_closed_loop_real_part);
+      result.status = worse.status;
+      result.detail = worse.detail;
+      if (result.status == CareStatus::kSuccess &&
+          !(result.relative_residual <= options.residual_tolerance)) {
+        result.status = CareStatus::kResidualTooLarge;
+        result.detail = "relative residual above tolerance";
+      }
+      return result;
+    }
+  }
+  return SolveUnsplit<N, M>(A, B, Q, R, options);
+}
+
+#define TUMBLEDOCK_RICCATI_INSTANTIATE_CARE(N, M)                                       \
+  template CareResult<N> SolveCare<N, M>(                                               \
+      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, N, M>&,           \
+      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, M, M>&, const CareOptions&);
+TUMBLEDOCK_RICCATI_FOR_EACH_SIZE(TUMBLEDOCK_RICCATI_INSTANTIATE_CARE)
+#undef TUMBLEDOCK_RICCATI_INSTANTIATE_CARE
+
+}  // namespace tumbledock::riccati

@@ -1,0 +1,205 @@
+/// Structure-preserving doubling algorithm SDA-1 for the CARE (Chu, Fan, Lin, "A
+/// structure-preserving doubling algorithm for continuous-time algebraic Riccati
+/// equations", Linear Algebra Appl. 396 (2005) 55–80), all on fixed-size Eigen matrices.
+///
+/// The Cayley transform with shift γ > 0 maps the stable eigenvalues λ of H to
+/// μ = (λ + γ)/(λ − γ), |μ| < 1, and the CARE to a DARE in standard symplectic form:
+///     A_γ = A − γI,  V = A_γ + G·A_γ⁻ᵀ·Q,
+///     E₀ = I + 2γ·V⁻¹,  G₀ = 2γ·A_γ⁻¹·G·V⁻ᵀ,  H₀ = 2γ·V⁻ᵀ·Q·A_γ⁻¹   (G₀, H₀ symmetric ⪰ 0),
+/// and the doubling step (T = I + G_k·H_k, nonsingular since G_k, H_k ⪰ 0)
+///     E_{k+1} = E_k·T⁻¹·E_k,  G_{k+1} = G_k + E_k·T⁻¹·G_k·E_kᵀ,  H_{k+1} = H_k + E_kᵀ·H_k·T⁻¹·E_k
+/// squares the transformed spectrum: ‖H_k − P‖ = O(ρ^(2^k)), ρ = max |μ| over the stable λ.
+/// Implementation: one LU of T, Y1 = T⁻¹E, Y2 = T⁻¹G (symmetric), then
+///     E⁺ = E·Y1,  G⁺ = G + E·Y2·Eᵀ,  H⁺ = H + Eᵀ·(H·Y1).
+/// Stops when ‖H⁺ − H‖_F ≤ doubling_tolerance·‖H⁺‖_F.
+///
+/// Shift: ρ is smallest when γ is near the geometric mean of the |λ| (for real λ in [a, b]
+/// the optimum is √(ab)); the geometric mean of all 2n |λ(H)| is |det H|^(1/2n) (one 2n×2n
+/// LU), clipped to [1e-6, 1]·‖H‖_F. If A_γ or V is nearly singular γ is doubled (≤ 3 times).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+
+#include "riccati/care.h"
+#include "riccati/care_internal.h"
+
+namespace tumbledock::riccati {
+namespace {
+
+/// A_γ or V with a reciprocal condition estimate below this is treated as singular.
+constexpr double kMinShiftRcond = 1e-12;
+/// Shift retries (γ doubled each time) when A_γ or V is nearly singular.
+constexpr int kMaxShiftRetries = 3;
+/// Automatic γ is clipped to [kMinShiftFraction, 1]·‖H‖_F.
+constexpr double kMinShiftFraction = 1e-6;
+/// An iterate this large (relative to ‖Q‖ + 1) is treated as divergence.
+constexpr double kDivergenceNorm = 1e150;
+
+/// Geometric mean of |λ(H)|, |det H|^(1/2n), from Gaussian elimination with partial pivoting
+/// on H = [A, −G; −Q, −Aᵀ] (plain loops on a stack array: only the pivots are needed).
+template <int N>
+double AutomaticShift(const internal::MatN<N>& A, const internal::MatN<N>& G,
+                      const internal::MatN<N>& Q) {
+  constexpr int kN2 = 2 * N;
+  std::array<double, kN2 * kN2> h{};  // column-major
+  const auto at = [&h](int i, int j) -> double& { return h[static_cast<std::size_t>(i + kN2 * j)]; };
+  for (int j = 0; j < N; ++j) {
+    for (int i = 0; i < N; ++i) {
+      at(i, j) = A(i, j);
+      at(i, j + N) = -G(i, j);
+      at(i + N, j) = -Q(i, j);
+      at(i + N, j + N) = -A(j, i);
+    }
+  }
+  double h_norm_sq = 0.0;
+  for (const double x : h) h_norm_sq += x * x;
+  const double h_norm = std::sqrt(h_norm_sq);
+  double log_det = 0.0;
+  bool det_ok = h_norm > 0.0 && std::isfinite(h_norm);
+  for (int k = 0; k < kN2 && det_ok; ++k) {
+    int pivot = k;
+    for (int i = k + 1; i < kN2; ++i) {
+      if (std::abs(at(i, k)) > std::abs(at(pivot, k))) pivot = i;
+    }
+    const double u = at(pivot, k);
+    if (!(std::abs(u) > 0.0)) {
+      det_ok = false;
+      break;
+    }
+    log_det += std::log(std::abs(u));
+    if (pivot != k) {
+      for (int j = k; j < kN2; ++j) std::swap(at(k, j), at(pivot, j));
+    }
+    for (int i = k + 1; i < kN2; ++i) at(i, k) /= u;
+    for (int j = k + 1; j < kN2; ++j) {
+      const double ukj = at(k, j);
+      if (ukj == 0.0) continue;
+      for (int i = k + 1; i < kN2; ++i) at(i, j) -= at(i, k) * ukj;
+    }
+  }
+  // det H = 0 means an eigenvalue at 0 (no stabilising solution anyway): any γ will do.
+  double gamma = det_ok ? std::exp(log_det / kN2) : h_norm / kN2;
+  if (!(gamma > 0.0) || !std::isfinite(gamma)) gamma = 1.0;
+  if (h_norm > 0.0 && std::isfinite(h_norm)) {
+    gamma = std::clamp(gamma, kMinShiftFraction * h_norm, h_norm);
+  }
+  return gamma;
+}
+
+}  // namespace
+
+template <int N, int M>
+CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
+                                const Eigen::Matrix<double, N, M>& B,
+                                const Eigen::Matrix<double, N, N>& Q,
+                                const Eigen::Matrix<double, M, M>& R,
+                                const CareOptions& options) {
+  using Mat = internal::MatN<N>;
+  CareResult<N> result;
+  result.method = CareMethod::kDoubling;
+  Mat G;
+  Mat Q_sym;
+  if (const char* why = internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym)) {
+    result.status = CareStatus::kInvalidInput;
+    result.detail = why;
+    return result;
+  }
+  const Mat I = Mat::Identity();
+
+  // Cayley transform.
+  double gamma = options.doubling_shift > 0.0 ? options.doubling_shift
+                                              : AutomaticShift<N>(A, G, Q_sym);
+  Mat E;
+  Mat Gk;
+  Mat Hk;
+  bool transformed = false;
+  for (int attempt = 0; attempt <= kMaxShiftRetries && !transformed; ++attempt, gamma *= 2.0) {
+    const Mat A_gamma = A - gamma * I;
+    const Eigen::PartialPivLU<Mat> lu_a(A_gamma);
+    if (!(lu_a.rcond() >= kMinShiftRcond)) continue;
+    Mat Z;  // A_γ⁻ᵀ·Q (a transposed solve must be assigned directly)
+    Z = lu_a.transpose().solve(Q_sym);
+    Mat V = A_gamma;
+    V.noalias() += G * Z;
+    const Eigen::PartialPivLU<Mat> lu_v(V);
+    if (!(lu_v.rcond() >= kMinShiftRcond)) continue;
+    E = I + lu_v.solve(2.0 * gamma * I);
+    const Mat Y = lu_a.solve(G);                                      // A_γ⁻¹·G
+    const Mat G0 = 2.0 * gamma * lu_v.solve(Y.transpose());           // 2γ·V⁻¹·G·A_γ⁻ᵀ = G₀ᵀ
+    Mat H0;  // V⁻ᵀ·Q·A_γ⁻¹, then scaled by 2γ
+    H0 = lu_v.transpose().solve(Z.transpose());
+    H0 *= 2.0 * gamma;
+    Gk = 0.5 * (G0 + G0.transpose());
+    Hk = 0.5 * (H0 + H0.transpose());
+    transformed = E.allFinite() && Gk.allFinite() && Hk.allFinite();
+    if (transformed) result.doubling_shift = gamma;
+  }
+  if (!transformed) {
+    result.status = CareStatus::kNotConverged;
+    result.detail = "Cayley transform singular for every tried shift";
+    return result;
+  }
+
+  // Doubling.
+  const double divergence_norm = kDivergenceNorm * (1.0 + Q_sym.norm());
+  bool converged = false;
+  for (int k = 1; k <= options.max_doubling_iterations; ++k) {
+    Mat T = I;
+    T.noalias() += Gk * Hk;
+    const Eigen::PartialPivLU<Mat> lu_t(T);
+    const Mat Y1 = lu_t.solve(E);
+    const Mat Y2 = lu_t.solve(Gk);
+    Mat HY1;
+    HY1.noalias() = Hk * Y1;
+    Mat dH;
+    dH.noalias() = E.transpose() * HY1;
+    Mat EY2;
+    EY2.noalias() = E * Y2;
+    Mat dG;
+    dG.noalias() = EY2 * E.transpose();
+    Mat E_next;
+    E_next.noalias() = E * Y1;
+    E = E_next;
+    Hk += 0.5 * (dH + dH.transpose());
+    Gk += 0.5 * (dG + dG.transpose());
+    result.iterations = k;
+    const double h_norm = Hk.norm();
+    const double change = dH.norm();
+    if (!std::isfinite(h_norm) || !std::isfinite(change) || !Gk.allFinite() ||
+        h_norm > divergence_norm) {
+      result.status = CareStatus::kNotConverged;
+      result.detail = "doubling iterate not finite or diverging";
+      return result;
+    }
+    if (change <= options.doubling_tolerance * h_norm) {
+      converged = true;
+      break;
+    }
+  }
+  result.P = Hk;
+  if (!converged) {
+    internal::FinishCare<N>(A, G, Q_sym, options, result);
+    result.status = CareStatus::kNotConverged;
+    result.detail = "doubling hit max_doubling_iterations";
+    return result;
+  }
+  internal::FinishCare<N>(A, G, Q_sym, options, result);
+  if (result.status == CareStatus::kNoStabilisingSolution) {
+    // SDA converges to the stabilising solution only if (A, B) is stabilisable and (Q, A)
+    // detectable; otherwise it may reach another solution although a stabilising one exists.
+    result.status = CareStatus::kNotConverged;
+    result.detail = "doubling converged to a non-stabilising solution";
+  }
+  return result;
+}
+
+#define TUMBLEDOCK_RICCATI_INSTANTIATE_DOUBLING(N, M)                                   \
+  template CareResult<N> SolveCareDoubling<N, M>(                                       \
+      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, N, M>&,           \
+      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, M, M>&, const CareOptions&);
+TUMBLEDOCK_RICCATI_FOR_EACH_SIZE(TUMBLEDOCK_RICCATI_INSTANTIATE_DOUBLING)
+#undef TUMBLEDOCK_RICCATI_INSTANTIATE_DOUBLING
+
+}  // namespace tumbledock::riccati

@@ -1,0 +1,83 @@
+#pragma once
+/// Shared assertions of the CARE tests: what defines a stabilising solution.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "riccati/care.h"
+
+namespace tumbledock::riccati::testing {
+
+/// Relative difference to an oracle: both are backward stable; the CAREs here have condition
+/// numbers ≪ 1e7, so 1e-8 leaves margin (the requirement of the issue).
+inline constexpr double kOracleRelativeDifference = 1e-8;
+/// Relative residual ‖AᵀP+PA−PGP+Q‖_F/‖Q‖_F: the issue's accuracy requirement.
+inline constexpr double kMaxRelativeResidual = 1e-12;
+/// P is symmetrised by every method, so it is symmetric to rounding of one addition.
+inline constexpr double kSymmetryTolerance = 1e-14;
+/// Smallest eigenvalue of P ≥ −this·‖P‖: rounding of a symmetric eigensolver (≈ n·ε).
+inline constexpr double kPsdTolerance = 1e-12;
+/// The reported max Re λ(A − GP) agrees with an independent EigenSolver to this·‖A − GP‖.
+inline constexpr double kClosedLoopAgreement = 1e-9;
+
+/// Independent G = B·R⁻¹·Bᵀ (plain inverse; fine in tests).
+template <int N, int M>
+Eigen::Matrix<double, N, N> InputWeight(const Eigen::Matrix<double, N, M>& B,
+                                        const Eigen::Matrix<double, M, M>& R) {
+  return B * R.inverse() * B.transpose();
+}
+
+/// ‖AᵀP+PA−PGP+Q‖_F / ‖Q‖_F, recomputed independently of the library.
+template <int N, int M>
+double IndependentResidual(const Eigen::Matrix<double, N, N>& A,
+                           const Eigen::Matrix<double, N, M>& B,
+                           const Eigen::Matrix<double, N, N>& Q,
+                           const Eigen::Matrix<double, M, M>& R,
+                           const Eigen::Matrix<double, N, N>& P) {
+  const Eigen::Matrix<double, N, N> G = InputWeight<N, M>(B, R);
+  const Eigen::Matrix<double, N, N> residual = A.transpose() * P + P * A - P * G * P + Q;
+  return residual.norm() / Q.norm();
+}
+
+template <int N>
+double MaxRealPart(const Eigen::Matrix<double, N, N>& X) {
+  const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(X, false);
+  return solver.eigenvalues().real().maxCoeff();
+}
+
+/// Asserts that `result` is a stabilising solution of (A, B, Q, R), equal to `P_reference`
+/// (relative Frobenius difference), with every diagnostic consistent.
+template <int N, int M>
+void ExpectStabilisingSolution(const std::string& what, const Eigen::Matrix<double, N, N>& A,
+                               const Eigen::Matrix<double, N, M>& B,
+                               const Eigen::Matrix<double, N, N>& Q,
+                               const Eigen::Matrix<double, M, M>& R, const CareResult<N>& result,
+                               const Eigen::Matrix<double, N, N>& P_reference,
+                               double max_relative_difference = kOracleRelativeDifference,
+                               double max_residual = kMaxRelativeResidual) {
+  SCOPED_TRACE(what);
+  ASSERT_EQ(result.status, CareStatus::kSuccess)
+      << "status " << ToString(result.status) << " (" << result.detail << "), method "
+      << ToString(result.method) << ", residual " << result.relative_residual;
+  const Eigen::Matrix<double, N, N>& P = result.P;
+  const double difference = (P - P_reference).norm() / P_reference.norm();
+  EXPECT_LE(difference, max_relative_difference)
+      << "P =\n" << P << "\nreference =\n" << P_reference << "\nmethod " << ToString(result.method)
+      << ", fell back " << result.fell_back;
+  const double residual = IndependentResidual<N, M>(A, B, Q, R, P);
+  EXPECT_LE(residual, max_residual) << "P =\n" << P;
+  EXPECT_LE(result.relative_residual, max_residual);
+  EXPECT_LE((P - P.transpose()).norm(), kSymmetryTolerance * P.norm()) << "P =\n" << P;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(P);
+  EXPECT_GE(eig.eigenvalues().minCoeff(), -kPsdTolerance * P.norm())
+      << "eigenvalues of P: " << eig.eigenvalues().transpose();
+  const Eigen::Matrix<double, N, N> A_closed = A - InputWeight<N, M>(B, R) * P;
+  const double max_real = MaxRealPart<N>(A_closed);
+  EXPECT_LT(max_real, 0.0) << "closed loop not Hurwitz";
+  EXPECT_NEAR(result.max_closed_loop_real_part, max_real, kClosedLoopAgreement * A_closed.norm());
+}
+
+}  // namespace tumbledock::riccati::testing

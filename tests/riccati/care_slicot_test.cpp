@@ -1,0 +1,146 @@
+/// The CARE solvers against SLICOT (SB02OD, independent generalised-Schur implementation) on
+/// SDRE-shaped 12×6 instances: random tumbling ones and near-equilibrium ones with repeated
+/// eigenvalues.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "care_checks.h"
+#include "riccati/care.h"
+#include "sdre_instances.h"
+#include "slicot_oracle.h"
+
+namespace tumbledock::riccati {
+namespace {
+
+using testing::CareInstance;
+using testing::ExpectStabilisingSolution;
+
+/// Random tumbling instances (the issue asks for ≥ 100).
+constexpr int kRandomInstances = 120;
+/// Near-equilibrium instances (the issue asks for ≥ 20).
+constexpr int kNearEquilibriumInstances = 24;
+constexpr std::uint64_t kSeed = 20240611;
+/// SB02OD and SB02MD agree with each other on the documented example to rounding.
+constexpr double kExampleTolerance = 1e-12;
+
+Eigen::Matrix<double, 12, 12> SlicotSolution(testing::SlicotCare& slicot, const CareInstance& c) {
+  const testing::SlicotResult& oracle = slicot.SolveSb02od(c.A, c.B, c.Q, c.R);
+  EXPECT_EQ(oracle.info, 0) << "SB02OD failed";
+  return oracle.X;
+}
+
+/// Worst values over a family of instances, printed once so the accuracy is on record.
+struct Worst {
+  double difference = 0.0;
+  double residual = 0.0;
+  int max_iterations = 0;
+  int fell_back = 0;
+  void Add(const CareResult<12>& result, const Eigen::Matrix<double, 12, 12>& P_oracle) {
+    difference = std::max(difference, (result.P - P_oracle).norm() / P_oracle.norm());
+    residual = std::max(residual, result.relative_residual);
+    max_iterations = std::max(max_iterations, result.iterations);
+    fell_back += result.fell_back ? 1 : 0;
+  }
+  void Print(const char* what) const {
+    std::printf("%-40s max |P-P_sb02od|/|P_sb02od| = %.2e, max residual = %.2e, "
+                "max iterations = %d, fell back = %d\n",
+                what, difference, residual, max_iterations, fell_back);
+  }
+};
+
+TEST(CareSlicot, OracleReproducesSb02mdDocumentedExample) {
+  testing::SlicotCare slicot(2, 1);
+  Eigen::MatrixXd A(2, 2);
+  A << 0.0, 1.0, 0.0, 0.0;
+  Eigen::MatrixXd B(2, 1);
+  B << 0.0, 1.0;
+  Eigen::MatrixXd Q(2, 2);
+  Q << 1.0, 0.0, 0.0, 2.0;
+  const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(1, 1);
+  Eigen::MatrixXd X(2, 2);
+  X << 2.0, 1.0, 1.0, 2.0;
+  const testing::SlicotResult md = slicot.SolveSb02md(A, B, Q, R);
+  ASSERT_EQ(md.info, 0);
+  EXPECT_LE((md.X - X).norm(), kExampleTolerance) << md.X;
+  const testing::SlicotResult od = slicot.SolveSb02od(A, B, Q, R);
+  ASSERT_EQ(od.info, 0);
+  EXPECT_LE((od.X - X).norm(), kExampleTolerance) << od.X;
+}
+
+TEST(CareSlicot, RandomSdreInstances) {
+  testing::SlicotCare slicot(12, 6);
+  Worst schur;
+  Worst doubling;
+  Worst care;
+  for (int index = 0; index < kRandomInstances; ++index) {
+    const CareInstance c = testing::MakeSdreInstance(kSeed, index);
+    const Eigen::Matrix<double, 12, 12> P_oracle = SlicotSolution(slicot, c);
+    const std::string tag = " random instance " + std::to_string(index);
+    const CareResult<12> r_schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Schur" + tag, c.A, c.B, c.Q, c.R, r_schur, P_oracle);
+    const CareResult<12> r_doubling = SolveCareDoubling<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Doubling" + tag, c.A, c.B, c.Q, c.R, r_doubling,
+                                     P_oracle);
+    const CareResult<12> r_care = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("SolveCare" + tag, c.A, c.B, c.Q, c.R, r_care, P_oracle);
+    EXPECT_EQ(r_care.method, CareMethod::kDoubling);
+    schur.Add(r_schur, P_oracle);
+    doubling.Add(r_doubling, P_oracle);
+    care.Add(r_care, P_oracle);
+  }
+  schur.Print("random: SolveCareSchur");
+  doubling.Print("random: SolveCareDoubling");
+  care.Print("random: SolveCare");
+}
+
+TEST(CareSlicot, NearEquilibriumInstancesWithRepeatedEigenvalues) {
+  testing::SlicotCare slicot(12, 6);
+  Worst schur;
+  Worst doubling;
+  Worst care;
+  const double perturbations[] = {0.0, 1e-12, 1e-9, 1e-6};
+  for (int index = 0; index < kNearEquilibriumInstances; ++index) {
+    const double perturbation = perturbations[index % 4];
+    const bool coupled = (index / 4) % 2 == 0;
+    const bool orbital = (index / 8) % 2 == 0;
+    const CareInstance c =
+        testing::MakeNearEquilibriumInstance(kSeed, index, perturbation, coupled, orbital);
+    const Eigen::Matrix<double, 12, 12> P_oracle = SlicotSolution(slicot, c);
+    const std::string tag = " near-equilibrium instance " + std::to_string(index) +
+                            " (perturbation " + std::to_string(perturbation) + ", coupled " +
+                            std::to_string(coupled) + ", orbital " + std::to_string(orbital) + ")";
+    const CareResult<12> r_schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Schur" + tag, c.A, c.B, c.Q, c.R, r_schur, P_oracle);
+    const CareResult<12> r_doubling = SolveCareDoubling<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Doubling" + tag, c.A, c.B, c.Q, c.R, r_doubling,
+                                     P_oracle);
+    const CareResult<12> r_care = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("SolveCare" + tag, c.A, c.B, c.Q, c.R, r_care, P_oracle);
+    EXPECT_EQ(r_care.method, coupled ? CareMethod::kDoubling : CareMethod::kBlockSplit);
+    schur.Add(r_schur, P_oracle);
+    doubling.Add(r_doubling, P_oracle);
+    care.Add(r_care, P_oracle);
+  }
+  schur.Print("near equilibrium: SolveCareSchur");
+  doubling.Print("near equilibrium: SolveCareDoubling");
+  care.Print("near equilibrium: SolveCare");
+}
+
+TEST(CareSlicot, Sb02mdAgreesWithSb02odOnRandomInstances) {
+  // Sanity of the oracle itself: the two SLICOT routines agree (SB02MD with scaling).
+  testing::SlicotCare slicot(12, 6);
+  for (int index = 0; index < 10; ++index) {
+    const CareInstance c = testing::MakeSdreInstance(kSeed, index);
+    const Eigen::MatrixXd od = slicot.SolveSb02od(c.A, c.B, c.Q, c.R).X;
+    const testing::SlicotResult& md = slicot.SolveSb02md(c.A, c.B, c.Q, c.R);
+    ASSERT_EQ(md.info, 0);
+    EXPECT_LE((md.X - od).norm() / od.norm(), testing::kOracleRelativeDifference)
+        << "instance " << index;
+  }
+}
+
+}  // namespace
+}  // namespace tumbledock::riccati
