@@ -1,1 +1,3 @@
-# src/sim: see STYLE.md for its place in the layering
+tumbledock_add_library(sim
+  SOURCES simulation.cpp
+  DEPS tumbledock::control tumbledock::dynamics)

@@ -1,1 +1,12 @@
-# src/study: see STYLE.md for its place in the layering
+# The JSON schemas are embedded in the binary so that the tool validates without locating files.
+file(READ ${PROJECT_SOURCE_DIR}/schemas/study.schema.json STUDY_SCHEMA_TEXT)
+file(READ ${PROJECT_SOURCE_DIR}/schemas/report.schema.json REPORT_SCHEMA_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/schemas/study.schema.json ${PROJECT_SOURCE_DIR}/schemas/report.schema.json)
+configure_file(embedded_schemas.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/study/embedded_schemas.h @ONLY)
+
+tumbledock_add_library(study
+  SOURCES json_io.cpp schema_validation.cpp study_reader.cpp simulation_spec.cpp study.cpp
+  DEPS tumbledock::sim nlohmann_json::nlohmann_json
+  PRIVATE_DEPS valijson)
+target_include_directories(tumbledock_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

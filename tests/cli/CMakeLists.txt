@@ -1,1 +1,5 @@
-# tests for src/cli
+# End-to-end tests of the executable, run as a user runs it.
+tumbledock_add_test(cli_bad_input_test SOURCES bad_input_test.cpp DEPS nlohmann_json::nlohmann_json)
+tumbledock_add_test(cli_drift_study_test SOURCES drift_study_test.cpp DEPS tumbledock::dynamics nlohmann_json::nlohmann_json)
+add_dependencies(cli_bad_input_test tumbledock)
+add_dependencies(cli_drift_study_test tumbledock)

@@ -1,0 +1,49 @@
+// tumbledock: design-space exploration for capturing a tumbling, noncooperative debris object.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  using namespace tumbledock;
+  CLI::App app{"tumbledock: SDRE docking to a tumbling debris object, worst cases, saturation "
+               "boundaries and wheel sizing"};
+  app.require_subcommand(1);
+
+  cli::RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a study and write report.json (and more) "
+                                                "into the output folder");
+  run_cmd->add_option("study", run.study_path,
+                      std::string("Study file (default: ") + cli::kDefaultStudy + ")");
+  run_cmd->add_option("--out", run.out_dir, "Output folder (default: reports/<study name>)");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag("--quiet", run.quiet, "No progress output");
+
+  std::string validate_path;
+  bool print_resolved = false;
+  CLI::App* validate_cmd = app.add_subcommand("validate", "Check a study without running it");
+  validate_cmd->add_option("study", validate_path, "Study file")->required();
+  validate_cmd->add_flag("--print", print_resolved, "Print the study with every default filled in");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11's own exit codes (105, 106, ...) become ours: 0 for --help, 2 for bad usage.
+    app.exit(e);
+    return e.get_exit_code() == 0 ? cli::kExitSuccess : cli::kExitInvalidInput;
+  }
+
+  try {
+    if (*run_cmd) return cli::Run(run);
+    if (*validate_cmd) return cli::Validate(validate_path, print_resolved);
+  } catch (const ConfigError& e) {
+    std::cerr << "error: invalid input\n" << e.what() << "\n";
+    return cli::kExitInvalidInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return cli::kExitFailure;
+  }
+  return cli::kExitFailure;
+}

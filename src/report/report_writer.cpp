@@ -1,0 +1,26 @@
+#include "report/report_writer.h"
+
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "study/schema_validation.h"
+
+namespace tumbledock::report {
+
+void WriteReport(const std::string& directory, const std::string& kind,
+                 const nlohmann::json& resolved_study, const Provenance& provenance,
+                 const nlohmann::json& result) {
+  const nlohmann::json report{{"kind", kind},
+                              {"study", resolved_study},
+                              {"provenance", ProvenanceJson(provenance)},
+                              {"result", result}};
+  const std::string path = (std::filesystem::path(directory) / "report.json").string();
+  const std::vector<ConfigIssue> issues =
+      study::ValidateWithSchema(report, study::ReportSchema(), path);
+  TUMBLEDOCK_CHECK(issues.empty(), "report violates schemas/report.schema.json: " +
+                                       FormatIssues(issues));
+  WriteFileAtomically(path, report.dump(2) + "\n");
+}
+
+}  // namespace tumbledock::report

@@ -1,0 +1,92 @@
+#pragma once
+/// The closed-loop runner: a plant, a control law held over each control period (zero-order
+/// hold), fixed-step RK4 integration, capture / saturation / timeout / divergence events and
+/// the run's metrics (MODEL.md names).
+///
+/// Time line: at t_k = k·T_c the law computes a command from the plant state; thrust is then
+/// body-fixed (F_C held constant in C, as real thrusters fire), limits are applied, and the plant
+/// is integrated over [t_k, t_k + T_c] in `integration_substeps` RK4 steps. The wheel momentum is
+/// projected back onto its envelope after each step (RK4 overshoot of a saturated wheel), so it
+/// never exceeds H_max.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "control/sdre_controller.h"
+#include "dynamics/plant.h"
+
+namespace tumbledock::sim {
+
+/// Capture means every tolerance held continuously for `dwell` (MODEL.md defaults).
+struct CaptureTolerances {
+  double distance = 0.01;            ///< grip-point distance [m]
+  double speed = 0.005;              ///< grip-point relative speed [m/s]
+  double attitude = 0.5 * 3.14159265358979323846 / 180.0;    ///< attitude error [rad]
+  double rate = 0.05 * 3.14159265358979323846 / 180.0;       ///< relative rate [rad/s]
+  double dwell = 5.0;                ///< [s]
+};
+
+struct SimulationSettings {
+  double duration = 600.0;          ///< time limit [s]
+  double control_period = 0.1;      ///< T_c [s] (10 Hz)
+  int integration_substeps = 1;     ///< RK4 steps per control period
+  double output_step = 1.0;         ///< trajectory sample spacing [s] (a multiple of T_c)
+  bool stop_at_capture = true;      ///< end the run when capture is confirmed
+  CaptureTolerances capture;
+  /// A run whose grip distance exceeds this has diverged [m].
+  double divergence_distance = 1.0e5;
+};
+
+enum class RunStatus { kOk, kNotCaptured, kRiccatiFailure, kDiverged };
+const char* ToString(RunStatus status);
+
+/// A control law: the command for the plant state at t_k (before actuator limits).
+/// `care` receives the Riccati diagnostics when the law solves one.
+using ControlLaw =
+    std::function<control::ControlStep(double t, const dynamics::PlantState& state)>;
+
+/// One sample of the trajectory (MODEL.md trajectory columns).
+struct TrajectorySample {
+  double t = 0.0;
+  dynamics::PlantState state;
+  Vector4d q_CD = Vector4d(0, 0, 0, 1);
+  Vector3d w_CD_D = Vector3d::Zero();
+  dynamics::DockingPoints points;
+  dynamics::ActuatorCommand command;  ///< as applied (after limits), τ_w_C and F_C
+};
+using TrajectoryObserver = std::function<void(const TrajectorySample&)>;
+
+struct RunMetrics {
+  RunStatus status = RunStatus::kNotCaptured;
+  std::string message;
+  bool captured = false;
+  double capture_time = 0.0;        ///< start of the dwell that confirmed capture [s]
+  double end_time = 0.0;            ///< [s]
+  double peak_wheel_momentum = 0.0;            ///< max |h_w| [N·m·s]
+  double peak_wheel_momentum_per_wheel = 0.0;  ///< max_i |h_w,i| [N·m·s]
+  Vector3d peak_wheel_momentum_axes = Vector3d::Zero();  ///< max |h_w,i| per wheel [N·m·s]
+  bool saturated = false;
+  double saturation_time = 0.0;     ///< first time on the envelope [s]
+  double delta_v = 0.0;             ///< ∫|F|/m dt [m/s]
+  double peak_wheel_torque = 0.0;   ///< max_i |τ_w,i| applied [N·m]
+  double peak_thrust = 0.0;         ///< max_i |F_C,i| applied [N]
+  double final_distance = 0.0;      ///< [m]
+  double final_speed = 0.0;         ///< [m/s]
+  double final_attitude_error = 0.0;  ///< [rad]
+  double final_rate_error = 0.0;    ///< [rad/s]
+  Vector3d final_wheel_momentum_C = Vector3d::Zero();  ///< [N·m·s]
+  int control_steps = 0;
+  int riccati_failures = 0;
+  int riccati_fallbacks = 0;
+  double max_riccati_residual = 0.0;
+};
+
+/// Runs one simulation from `initial` (t = 0). `law` may be empty (no control).
+RunMetrics Simulate(const dynamics::Plant& plant, const dynamics::PlantState& initial,
+                    const ControlLaw& law, const SimulationSettings& settings,
+                    const TrajectoryObserver& observer = {});
+
+/// Relative attitude and rate of C w.r.t. D (q_CD with q4 ≥ 0, w_CD_D = R_DC·w_CI_C − w_DI_D).
+void RelativeAttitude(const dynamics::PlantState& state, Vector4d* q_CD, Vector3d* w_CD_D);
+
+}  // namespace tumbledock::sim

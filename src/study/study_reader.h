@@ -1,0 +1,68 @@
+#pragma once
+/// Typed reading of a schema-checked study document with documented defaults.
+/// Every value read (given or defaulted) is written into `resolved()`, the fully resolved
+/// study that each report embeds; every rule broken is collected as a ConfigIssue (all of
+/// them, not just the first) and thrown together by ThrowIfIssues().
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/eigen_types.h"
+#include "core/error.h"
+
+namespace tumbledock::study {
+
+/// Closed/open bounds on a number; unset bounds are not checked.
+struct Bounds {
+  std::optional<double> min;            ///< value ≥ min
+  std::optional<double> exclusive_min;  ///< value > exclusive_min
+  std::optional<double> max;            ///< value ≤ max
+  static Bounds Positive() { return Bounds{std::nullopt, 0.0, std::nullopt}; }
+  static Bounds NonNegative() { return Bounds{0.0, std::nullopt, std::nullopt}; }
+  static Bounds Closed(double lo, double hi) { return Bounds{lo, std::nullopt, hi}; }
+};
+
+class StudyReader {
+ public:
+  StudyReader(std::string file, const nlohmann::json& document);
+
+  bool Has(const std::string& pointer) const;
+  double Number(const std::string& pointer, double fallback, const Bounds& bounds = {});
+  /// A number without a default: its absence is an issue.
+  double RequiredNumber(const std::string& pointer, const Bounds& bounds = {});
+  std::optional<double> OptionalNumber(const std::string& pointer, const Bounds& bounds = {});
+  long Integer(const std::string& pointer, long fallback, const Bounds& bounds = {});
+  bool Boolean(const std::string& pointer, bool fallback);
+  std::string String(const std::string& pointer, const std::string& fallback);
+  /// One of `allowed`.
+  std::string Choice(const std::string& pointer, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  Vector3d Vector3(const std::string& pointer, const Vector3d& fallback);
+  /// A unit quaternion [q1, q2, q3, q4] (scalar last); |q| must be 1 within 1e-6.
+  Vector4d UnitQuaternion(const std::string& pointer, const Vector4d& fallback);
+  /// A symmetric positive-definite inertia: [Ixx, Iyy, Izz] or a 3×3 matrix [kg·m²]. With
+  /// `principal`, only the diagonal form is accepted. Also checks the triangle inequality
+  /// (a real body has I_i + I_j ≥ I_k).
+  Matrix3d Inertia(const std::string& pointer, const Matrix3d& fallback, bool principal);
+
+  void AddIssue(const std::string& pointer, const std::string& message);
+  bool HasIssues() const { return !issues_.empty(); }
+  void ThrowIfIssues() const;
+
+  const std::string& file() const { return file_; }
+  const nlohmann::json& document() const { return document_; }
+  nlohmann::json& resolved() { return resolved_; }
+
+ private:
+  const nlohmann::json* Find(const std::string& pointer) const;
+  void Record(const std::string& pointer, const nlohmann::json& value);
+  bool CheckBounds(const std::string& pointer, double value, const Bounds& bounds);
+
+  std::string file_;
+  const nlohmann::json& document_;
+  nlohmann::json resolved_ = nlohmann::json::object();
+  std::vector<ConfigIssue> issues_;
+};
+
+}  // namespace tumbledock::study

@@ -1,0 +1,71 @@
+// Every malformed study of the gallery (tests/cli/bad_studies) must make the tool exit with
+// code 2 and name where the problem is (JSON pointer or line/column) — never crash, never run.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_tool.h"
+
+namespace tumbledock::testing {
+namespace {
+
+struct BadStudy {
+  std::string file;
+  std::vector<std::string> expect;
+};
+
+std::vector<BadStudy> Gallery() {
+  const nlohmann::json manifest =
+      nlohmann::json::parse(ReadText(SourcePath("tests/cli/bad_studies/manifest.json")));
+  std::vector<BadStudy> cases;
+  for (const nlohmann::json& c : manifest.at("cases")) {
+    cases.push_back({c.at("file").get<std::string>(), c.at("expect").get<std::vector<std::string>>()});
+  }
+  return cases;
+}
+
+class BadStudyTest : public ::testing::TestWithParam<BadStudy> {};
+
+TEST_P(BadStudyTest, ValidateExitsWithTwoAndNamesTheLocation) {
+  const BadStudy& c = GetParam();
+  const std::string path = SourcePath("tests/cli/bad_studies/" + c.file);
+  const ToolResult r = RunTool("validate '" + path + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(c.file), std::string::npos) << "message must name the file:\n" << r.output;
+  for (const std::string& e : c.expect) {
+    EXPECT_NE(r.output.find(e), std::string::npos) << "expected \"" << e << "\" in:\n" << r.output;
+  }
+}
+
+TEST_P(BadStudyTest, RunRefusesWithTwoAndWritesNoReport) {
+  const BadStudy& c = GetParam();
+  const std::string dir = FreshDir("bad-" + c.file);
+  const ToolResult r =
+      RunTool("run '" + SourcePath("tests/cli/bad_studies/" + c.file) + "' --quiet --out '" + dir + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/report.json"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Gallery, BadStudyTest, ::testing::ValuesIn(Gallery()),
+                         [](const ::testing::TestParamInfo<BadStudy>& info) {
+                           std::string name = info.param.file.substr(0, info.param.file.find('.'));
+                           for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+TEST(CommandLine, UnknownOptionIsInvalidInput) {
+  EXPECT_EQ(RunTool("run --no-such-flag").exit_code, 2);
+  EXPECT_EQ(RunTool("frobnicate").exit_code, 2);
+  EXPECT_EQ(RunTool("--help").exit_code, 0);
+}
+
+TEST(CommandLine, EveryCommittedStudyValidates) {
+  for (const auto& entry : std::filesystem::directory_iterator(SourcePath("studies"))) {
+    if (entry.path().extension() != ".json") continue;
+    const ToolResult r = RunTool("validate '" + entry.path().string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace tumbledock::testing
