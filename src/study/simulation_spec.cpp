@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/constants.h"
+#include "control/sdre_weights.h"
 #include "math/rotation.h"
 
 namespace tumbledock::study {
@@ -201,6 +202,8 @@ SimulationSpec ReadSimulationSpec(StudyReader& r) {
   spec.initial = ReadInitial(r);
   spec.control = ReadControl(r, spec.plant.chaser);
   spec.settings = ReadSettings(r, spec.plant.orbit);
+  // The controller's feedforward predicts over the hold it is applied for.
+  spec.control.sdre.hold_period = spec.settings.control_period;
   return spec;
 }
 
