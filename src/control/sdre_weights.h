@@ -8,9 +8,12 @@ namespace tumbledock::control {
 /// R̃: weight of the wheel torque τ' [1/(N·m)²]; the paper's acceptable range is 120–200.
 inline constexpr double kDefaultWheelTorqueWeight = 150.0;
 
-/// R_F: weight of the thrust F_O [1/N²]. With Q = I12 the translational loop is close to a
-/// double integrator per axis: initial thrust ≈ |ρ0|/√R_F, natural frequency (m²·R_F)^(-1/4)
-/// (docs/sdre.md). PLACEHOLDER, set by the study in docs/sdre.md.
+/// R_F: weight of the (net grip-point) thrust F_O [1/N²]. With Q = I12 the translational loop
+/// is close to a double integrator per axis: initial thrust ≈ |ρ0|/√R_F, natural frequency
+/// (m²·R_F)^(-1/4) = 0.045 rad/s for m = 50 kg. 100 is the knee of the nominal sweep in
+/// docs/sdre.md §10: capture in ≈ 270 s with ≈ 13 N per axis, the level the feedforward needs
+/// anyway (≈ 6.5 N of circling the debris plus the attitude acquisition); larger R_F only
+/// lengthens the approach (Δv, wheel load), smaller raises the peak as R_F^(−1/2).
 inline constexpr double kDefaultThrustWeight = 100.0;
 
 /// Q = I12 (the paper's fixed state weight).

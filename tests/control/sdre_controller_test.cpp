@@ -186,6 +186,8 @@ TEST(SdreController, FeedforwardHoldsTheGripPoint) {
     const Vector12d truth_rate = RateOfRelativeState(controller, plant, t, s0, step.command,
                                                      kFdStep);
     EXPECT_LT(truth_rate.norm(), kHoldTolerance) << truth_rate.transpose();
+    std::printf("x = 0, t = %.0f s: |model rate| %.2e, |truth rate| %.2e, |F_C| %.4f N\n", t,
+                model_rate.norm(), truth_rate.norm(), step.command.F_C.norm());
     // It takes the centripetal force of circling the debris' centre: m·|w × (w × (P_D − P_C))|
     // (C aligned with D, spherical debris with constant w), ≈ 6.5 N (MODEL.md).
     const Vector3d w = s0.w_DI_D;
