@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build/tests/math/math_rotation_test[1]_tests.cmake")
-  include("/work/main/build/tests/math/math_rotation_test[1]_tests.cmake")
-else()
-  add_test(math_rotation_test_NOT_BUILT math_rotation_test_NOT_BUILT)
-endif()
