@@ -17,10 +17,24 @@ struct RunOptions {
   std::string out_dir;  ///< "" → reports/<study name>
   int threads = 0;      ///< 0 → all cores
   bool quiet = false;
+  bool resume = false;  ///< campaigns: run only the cases missing from DIR/cases.jsonl
+  long stop_after = -1; ///< campaigns, testing aid: stop after this many new cases (−1: all)
 };
 
-/// Runs a study and writes its outputs (report.json, trajectory.csv, figures) into the folder.
+struct RerunOptions {
+  std::string campaign_dir;  ///< a campaign's output folder (holds campaign_study.json)
+  long case_index = -1;
+  std::string out_dir;       ///< "" → DIR/case-<I>
+  bool quiet = false;
+};
+
+/// Runs a study and writes its outputs (report.json, trajectory.csv or cases.jsonl, figures)
+/// into the folder. A campaign that stops before its last case (--stop-after) returns 1.
 int Run(const RunOptions& options);
+
+/// Reproduces one case of a finished (or interrupted) campaign as a simulation with its full
+/// trajectory and figures; reports whether its metrics equal the stored record.
+int Rerun(const RerunOptions& options);
 
 /// Loads and checks a study without running it; prints its resolved form with --print.
 int Validate(const std::string& study_path, bool print_resolved);

@@ -20,6 +20,21 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
+  run_cmd->add_flag("--resume", run.resume,
+                    "Campaigns: run only the cases missing from OUT/cases.jsonl (refused when "
+                    "the study changed)");
+  run_cmd->add_option("--stop-after", run.stop_after,
+                      "Campaigns, for tests: stop after this many new cases")
+      ->check(CLI::NonNegativeNumber);
+
+  cli::RerunOptions rerun;
+  CLI::App* rerun_cmd = app.add_subcommand(
+      "rerun", "Reproduce one case of a campaign with its trajectory and figures");
+  rerun_cmd->add_option("dir", rerun.campaign_dir, "The campaign's output folder")->required();
+  rerun_cmd->add_option("--case", rerun.case_index, "Case index")->required()
+      ->check(CLI::NonNegativeNumber);
+  rerun_cmd->add_option("--out", rerun.out_dir, "Output folder (default: DIR/case-I)");
+  rerun_cmd->add_flag("--quiet", rerun.quiet, "No progress output");
 
   std::string validate_path;
   bool print_resolved = false;
@@ -37,6 +52,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_cmd) return cli::Run(run);
+    if (*rerun_cmd) return cli::Rerun(rerun);
     if (*validate_cmd) return cli::Validate(validate_path, print_resolved);
   } catch (const ConfigError& e) {
     std::cerr << "error: invalid input\n" << e.what() << "\n";

@@ -6,6 +6,6 @@ string(STRIP "${TUMBLEDOCK_BUILD_FLAGS}" TUMBLEDOCK_BUILD_FLAGS)
 configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/build_info.h @ONLY)
 
 tumbledock_add_library(report
-  SOURCES provenance.cpp report_writer.cpp simulation_output.cpp gnuplot.cpp
-  DEPS tumbledock::study tumbledock::sim nlohmann_json::nlohmann_json)
+  SOURCES provenance.cpp report_writer.cpp simulation_output.cpp campaign_output.cpp gnuplot.cpp
+  DEPS tumbledock::study tumbledock::analysis tumbledock::sim nlohmann_json::nlohmann_json)
 target_include_directories(tumbledock_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

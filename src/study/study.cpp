@@ -10,6 +10,8 @@ namespace tumbledock::study {
 const char* ToString(StudyKind kind) {
   switch (kind) {
     case StudyKind::kSimulation: return "simulation";
+    case StudyKind::kMonteCarlo: return "montecarlo";
+    case StudyKind::kSweep: return "sweep";
   }
   return "unknown";
 }
@@ -32,17 +34,35 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
                                            std::to_string(kStudySchemaVersion) + ", got " +
                                            std::to_string(version));
   }
-  reader.Choice("/kind", "simulation", {"simulation"});
-  study.kind = StudyKind::kSimulation;
+  const std::string kind =
+      reader.Choice("/kind", "simulation", {"simulation", "montecarlo", "sweep"});
+  study.kind = kind == "montecarlo" ? StudyKind::kMonteCarlo
+               : kind == "sweep"    ? StudyKind::kSweep
+                                    : StudyKind::kSimulation;
   const std::string stem = file.empty() ? "study" : std::filesystem::path(file).stem().string();
   study.name = reader.String("/name", stem);
   study.description = reader.String("/description", "");
   study.seed = static_cast<std::uint64_t>(
       reader.Integer("/seed", 1, Bounds{0.0, std::nullopt, 9.0e15}));
   study.simulation = ReadSimulationSpec(reader);
+  study.assumed_misalignment_follows_true = !reader.Has("/control/sdre/assumed_misalignment");
+  if (study.IsCampaign()) {
+    study.campaign = ReadCampaignDesign(reader, study.kind == StudyKind::kSweep, study.seed);
+  } else if (reader.Has("/campaign")) {
+    reader.AddIssue("/campaign", "only meaningful for kinds montecarlo and sweep");
+  }
   reader.ThrowIfIssues();
   study.resolved = reader.resolved();
   return study;
+}
+
+analysis::CaseFunction MakeCaseFunction(const Study& study) {
+  // Captured by value: each call copies the base spec, so threads share nothing mutable.
+  const SimulationSpec base = study.simulation;
+  const bool follows = study.assumed_misalignment_follows_true;
+  return [base, follows](const analysis::CaseParameters& parameters) {
+    return RunCase(ApplyCaseParameters(base, parameters, follows));
+  };
 }
 
 Study LoadStudy(const std::string& path) { return LoadStudyFromJson(ReadJsonFile(path), path); }

@@ -5,13 +5,18 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "analysis/campaign.h"
+#include "analysis/sampling.h"
+#include "study/campaign_spec.h"
 #include "study/simulation_spec.h"
 
 namespace tumbledock::study {
 
 inline constexpr int kStudySchemaVersion = 1;
 
-enum class StudyKind { kSimulation };
+/// simulation: one docking run; montecarlo: N cases drawn from parameter distributions;
+/// sweep: a full grid over one to three parameters (study/campaign_spec.h).
+enum class StudyKind { kSimulation, kMonteCarlo, kSweep };
 const char* ToString(StudyKind kind);
 
 struct Study {
@@ -22,7 +27,14 @@ struct Study {
   std::uint64_t seed = 1;
   nlohmann::json resolved;  ///< the study with every default filled in
   SimulationSpec simulation;  ///< the base simulation (every kind has one)
+  analysis::CampaignDesign campaign;  ///< montecarlo and sweep only
+  /// No control/sdre/assumed_misalignment given: each case's controller believes its true one.
+  bool assumed_misalignment_follows_true = true;
+  bool IsCampaign() const { return kind != StudyKind::kSimulation; }
 };
+
+/// The case function of a campaign study: its parameters applied to the base simulation, run.
+analysis::CaseFunction MakeCaseFunction(const Study& study);
 
 /// Throws ConfigError with every issue found (file, JSON pointer, message).
 Study LoadStudy(const std::string& path);

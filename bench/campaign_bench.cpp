@@ -1,0 +1,51 @@
+// A reduced spherical Monte Carlo (8 cases, 120 s each, H_max = 1 N·m·s) on 1 and on 2 threads in
+// the same run: the 2-thread speed-up of the campaign engine. The engine keeps only records (no
+// trajectories), so memory is flat in N. Outputs go to a temporary folder.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "analysis/campaign.h"
+#include "study/study.h"
+
+namespace {
+
+using namespace tumbledock;
+
+void BM_SphericalMonteCarlo(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const nlohmann::json document = nlohmann::json::parse(R"({
+    "schema_version": 1, "kind": "montecarlo", "name": "bench-mc", "seed": 5,
+    "actuators": {"wheel_momentum_max_Nms": 1.0},
+    "simulation": {"duration_s": 120},
+    "campaign": {"cases": 8, "sampling": "lhs", "parameters": {
+      "debris_spin_deg_s": {"distribution": "uniform", "min": 0, "max": 23.9},
+      "debris_spin_direction": {"distribution": "sphere"},
+      "misalignment_mm": {"distribution": "uniform", "min": 0, "max": 15},
+      "R_wheel": {"distribution": "uniform", "min": 120, "max": 200}}}})");
+  const study::Study s = study::LoadStudyFromJson(document, "bench");
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("tumbledock-campaign-bench-" + std::to_string(threads));
+  std::filesystem::create_directories(dir);
+  const analysis::CaseSampler sampler(s.campaign);
+  const analysis::CaseFunction run_case = study::MakeCaseFunction(s);
+  analysis::CampaignOptions options;
+  options.directory = dir.string();
+  options.threads = threads;
+  options.study_text = s.resolved.dump();
+  options.quiet = true;
+  for (auto _ : state) {
+    const analysis::CampaignRun run = analysis::RunCampaign(sampler, run_case, options);
+    benchmark::DoNotOptimize(run.records.size());
+  }
+  state.counters["cases_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * s.campaign.cases), benchmark::Counter::kIsRate);
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_SphericalMonteCarlo)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()
+    ->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

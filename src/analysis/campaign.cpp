@@ -1,0 +1,366 @@
+#include "analysis/campaign.h"
+
+#include <fcntl.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace tumbledock::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+/// A terminal's bar is redrawn at most this often [s] (a redraw per case would flicker).
+constexpr double kBarRefresh = 0.25;
+/// A log (not a terminal) gets a line at most this often [s], and at least every 5% of cases.
+constexpr double kLogRefresh = 10.0;
+
+json NumberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json ValueJson(const std::vector<double>& v) {
+  if (v.size() == 1) return NumberOrNull(v[0]);
+  json a = json::array();
+  for (double x : v) a.push_back(NumberOrNull(x));
+  return a;
+}
+
+json MetricsJson(const CaseOutcome& o) {
+  const sim::RunMetrics& m = o.metrics;
+  return json{
+      {"captured", m.captured},
+      {"capture_time_s", m.captured ? NumberOrNull(m.capture_time) : json(nullptr)},
+      {"end_time_s", NumberOrNull(m.end_time)},
+      {"peak_wheel_momentum", NumberOrNull(m.peak_wheel_momentum)},
+      {"peak_wheel_momentum_per_wheel", NumberOrNull(m.peak_wheel_momentum_per_wheel)},
+      {"saturated", m.saturated},
+      {"saturation_time_s", m.saturated ? NumberOrNull(m.saturation_time) : json(nullptr)},
+      {"wheel_momentum_limit",
+       o.wheel_momentum_limit ? json(*o.wheel_momentum_limit) : json(nullptr)},
+      {"delta_v", NumberOrNull(m.delta_v)},
+      {"peak_wheel_torque", NumberOrNull(m.peak_wheel_torque)},
+      {"peak_thrust", NumberOrNull(m.peak_thrust)},
+      {"final_distance_m", NumberOrNull(m.final_distance)},
+      {"final_speed_m_s", NumberOrNull(m.final_speed)},
+      {"final_attitude_deg", NumberOrNull(m.final_attitude_error * kRadToDeg)},
+      {"final_rate_deg_s", NumberOrNull(m.final_rate_error * kRadToDeg)},
+      {"riccati_failures", m.riccati_failures},
+      {"riccati_fallbacks", m.riccati_fallbacks},
+      {"max_riccati_residual", NumberOrNull(m.max_riccati_residual)},
+      {"control_steps", m.control_steps},
+  };
+}
+
+json ParametersJson(const CaseParameters& p) {
+  json o = json::object();
+  for (const NamedValue& v : p.values) o[v.name] = ValueJson(v.value);
+  return o;
+}
+
+std::string Duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = std::lround(seconds);
+  std::ostringstream out;
+  if (s >= 3600) out << s / 3600 << "h";
+  if (s >= 60) out << (s / 60) % 60 << "m";
+  out << s % 60 << "s";
+  return out.str();
+}
+
+/// Progress on stderr: a redrawn bar on a terminal, plain periodic lines otherwise.
+class Progress {
+ public:
+  Progress(const CampaignOptions& options, long total, long already)
+      : quiet_(options.quiet), interactive_(::isatty(STDERR_FILENO) != 0), label_(options.label),
+        total_(total), done_(already), start_(std::chrono::steady_clock::now()) {}
+
+  void Finished(const CaseRecord& r) {
+    ++done_;
+    ++ran_;
+    if (r.status != "ok") ++not_ok_;
+    if (quiet_) return;
+    const double elapsed = Elapsed();
+    const bool last = done_ == total_;
+    const long step = std::max(1L, total_ / 20);
+    if (interactive_) {
+      if (!last && elapsed - shown_ < kBarRefresh) return;
+    } else if (!last && elapsed - shown_ < kLogRefresh && done_ % step != 0) {
+      return;
+    }
+    shown_ = elapsed;
+    const double rate = elapsed > 0 ? static_cast<double>(ran_) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : -1.0;
+    std::ostringstream line;
+    if (interactive_) {
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(kWidth * done_ / std::max(1L, total_));
+      line << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
+           << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] ";
+    } else {
+      line << label_ << ": ";
+    }
+    char rate_text[32];
+    std::snprintf(rate_text, sizeof rate_text, "%.2f", rate);
+    line << done_ << "/" << total_ << " cases, " << not_ok_ << " not ok, " << rate_text
+         << " cases/s, ETA " << Duration(eta) << (interactive_ ? "   " : "\n");
+    std::cerr << line.str() << std::flush;
+  }
+  void End() {
+    if (!quiet_ && interactive_ && ran_ > 0) std::cerr << "\n";
+  }
+
+ private:
+  double Elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  bool quiet_;
+  bool interactive_;
+  std::string label_;
+  long total_;
+  long done_;
+  long ran_ = 0;
+  long not_ok_ = 0;
+  double shown_ = -1e9;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Reads the journal's complete records; truncates a torn tail so appends start on a new line.
+std::vector<CaseRecord> RecoverJournal(const std::string& path) {
+  std::vector<CaseRecord> records;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return records;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::size_t good_end = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) break;  // no newline: torn last line
+    std::optional<CaseRecord> r = ParseRecord(text.substr(pos, nl - pos));
+    if (!r) break;  // a torn or foreign line: drop it and everything after it
+    records.push_back(std::move(*r));
+    pos = nl + 1;
+    good_end = pos;
+  }
+  if (good_end < text.size()) {
+    fs::resize_file(path, good_end);
+  }
+  return records;
+}
+
+class Journal {
+ public:
+  explicit Journal(const std::string& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot open " + path + " for appending");
+  }
+  ~Journal() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+  /// One write() per record, then fdatasync: a finished case survives any kill.
+  void Append(const std::string& line) {
+    const std::string text = line + "\n";
+    std::size_t written = 0;
+    while (written < text.size()) {
+      const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
+      if (n < 0) throw std::runtime_error("write to " + path_ + " failed");
+      written += static_cast<std::size_t>(n);
+    }
+    if (::fdatasync(fd_) != 0) throw std::runtime_error("fdatasync of " + path_ + " failed");
+  }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+}  // namespace
+
+CaseRecord MakeRecord(const CaseParameters& p, const CaseOutcome& o) {
+  CaseRecord r;
+  r.index = p.index;
+  r.status = sim::ToString(o.metrics.status);
+  r.message = o.metrics.message;
+  r.captured = o.metrics.captured;
+  r.saturated = o.metrics.saturated;
+  r.has_metrics = std::isfinite(o.metrics.peak_wheel_momentum);
+  r.peak_wheel_momentum = o.metrics.peak_wheel_momentum;
+  r.wheel_momentum_limit = o.wheel_momentum_limit;
+  r.parameters = p.values;
+  const json j{{"index", p.index}, {"status", r.status},     {"message", r.message},
+               {"parameters", ParametersJson(p)}, {"metrics", MetricsJson(o)}};
+  r.line = j.dump();
+  return r;
+}
+
+CaseRecord MakeErrorRecord(const CaseParameters& p, const std::string& message) {
+  CaseRecord r;
+  r.index = p.index;
+  r.status = "error";
+  r.message = message;
+  r.parameters = p.values;
+  const json j{{"index", p.index}, {"status", r.status}, {"message", r.message},
+               {"parameters", ParametersJson(p)}, {"metrics", nullptr}};
+  r.line = j.dump();
+  return r;
+}
+
+std::optional<CaseRecord> ParseRecord(const std::string& line) {
+  const json j = json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("index") || !j["index"].is_number_integer() ||
+      !j.contains("status") || !j["status"].is_string() || !j.contains("parameters") ||
+      !j["parameters"].is_object() || !j.contains("metrics")) {
+    return std::nullopt;
+  }
+  CaseRecord r;
+  r.index = j["index"].get<long>();
+  r.status = j["status"].get<std::string>();
+  r.message = j.value("message", "");
+  for (const auto& [name, value] : j["parameters"].items()) {
+    NamedValue v{name, {}};
+    if (value.is_array()) {
+      for (const json& x : value) v.value.push_back(x.is_number() ? x.get<double>() : NAN);
+    } else {
+      v.value.push_back(value.is_number() ? value.get<double>() : NAN);
+    }
+    r.parameters.push_back(std::move(v));
+  }
+  const json& m = j["metrics"];
+  if (m.is_object()) {
+    r.captured = m.value("captured", false);
+    r.saturated = m.value("saturated", false);
+    if (m.contains("peak_wheel_momentum") && m["peak_wheel_momentum"].is_number()) {
+      r.has_metrics = true;
+      r.peak_wheel_momentum = m["peak_wheel_momentum"].get<double>();
+    }
+    if (m.contains("wheel_momentum_limit") && m["wheel_momentum_limit"].is_number()) {
+      r.wheel_momentum_limit = m["wheel_momentum_limit"].get<double>();
+    }
+  }
+  r.line = line;
+  return r;
+}
+
+CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case,
+                        const CampaignOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path dir(options.directory);
+  const std::string journal_path = (dir / kJournalFile).string();
+  const std::string study_path = (dir / kStudyCopyFile).string();
+  const long total = sampler.design().cases;
+
+  CampaignRun run;
+  std::vector<CaseRecord> records;
+  if (options.resume) {
+    if (!fs::exists(study_path)) {
+      throw ConfigError(options.directory, "",
+                        "nothing to resume: " + study_path + " does not exist (run without "
+                        "--resume to start the campaign in this folder)");
+    }
+    std::ifstream in(study_path);
+    const json stored = json::parse(in, nullptr, false);
+    const json current = json::parse(options.study_text, nullptr, false);
+    if (stored.is_discarded() || stored != current) {
+      throw ConfigError(study_path, "",
+                        "the study has changed since this campaign was started (its resolved "
+                        "form differs from the copy stored here), so its cases cannot be mixed; "
+                        "run without --resume, or into a fresh --out folder");
+    }
+    for (CaseRecord& r : RecoverJournal(journal_path)) {
+      if (r.index < 0 || r.index >= total) continue;
+      records.push_back(std::move(r));
+    }
+  } else {
+    WriteFileAtomically(study_path, options.study_text + "\n");
+    WriteFileAtomically(journal_path, "");
+  }
+  std::vector<char> done(static_cast<std::size_t>(total), 0);
+  std::vector<CaseRecord> unique;
+  for (CaseRecord& r : records) {
+    if (done[static_cast<std::size_t>(r.index)]) continue;  // a duplicate line: keep the first
+    done[static_cast<std::size_t>(r.index)] = 1;
+    unique.push_back(std::move(r));
+  }
+  records = std::move(unique);
+  run.resumed = static_cast<long>(records.size());
+
+  std::vector<long> todo;
+  for (long i = 0; i < total; ++i) {
+    if (!done[static_cast<std::size_t>(i)]) todo.push_back(i);
+  }
+
+  Journal journal(journal_path);
+  Progress progress(options, total, run.resumed);
+  std::atomic<bool> stop{false};
+  std::exception_ptr journal_error;
+  long ran = 0;
+  const long n_todo = static_cast<long>(todo.size());
+  const int threads = std::max(1, options.threads);
+
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long k = 0; k < n_todo; ++k) {
+    if (stop.load()) continue;
+    CaseParameters parameters;
+    parameters.index = todo[static_cast<std::size_t>(k)];
+    CaseRecord record;
+    // Nothing may escape the parallel region: every failure of a case becomes its record.
+    try {
+      parameters = sampler.Case(parameters.index);
+      record = MakeRecord(parameters, run_case(parameters));
+    } catch (const std::exception& e) {
+      record = MakeErrorRecord(parameters, e.what());
+    } catch (...) {
+      record = MakeErrorRecord(parameters, "unknown exception");
+    }
+#pragma omp critical(tumbledock_campaign_journal)
+    {
+      if (!stop.load()) {
+        try {
+          journal.Append(record.line);
+          progress.Finished(record);
+          records.push_back(std::move(record));
+          ++ran;
+          if (options.stop_after >= 0 && ran >= options.stop_after) stop.store(true);
+        } catch (...) {
+          journal_error = std::current_exception();
+          stop.store(true);
+        }
+      }
+    }
+  }
+  progress.End();
+  if (journal_error) std::rethrow_exception(journal_error);
+
+  std::sort(records.begin(), records.end(),
+            [](const CaseRecord& a, const CaseRecord& b) { return a.index < b.index; });
+  run.ran = ran;
+  run.complete = static_cast<long>(records.size()) == total;
+  if (run.complete) {
+    // Index order on disk: the same bytes for any thread count or interruption history.
+    std::string text;
+    for (const CaseRecord& r : records) text += r.line + "\n";
+    WriteFileAtomically(journal_path, text);
+  }
+  run.records = std::move(records);
+  run.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace tumbledock::analysis

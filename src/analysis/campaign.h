@@ -1,0 +1,96 @@
+#pragma once
+/// The campaign engine: runs the cases of a CampaignDesign across OpenMP threads, streams each
+/// finished case to a journal (DIR/cases.jsonl), resumes an interrupted campaign and keeps the
+/// records for the statistics. The only place OpenMP appears.
+///
+/// Layering (STYLE.md: analysis sits below study): the engine knows nothing of study files or of
+/// how a parameter changes a simulation. study/ supplies a CaseFunction that maps a case's
+/// parameters onto a copy of the base simulation spec and runs sim::Simulate; the engine owns
+/// the loop, the journal, resume, progress and the statistics.
+///
+/// Determinism: a case's parameters depend on (seed, index) only (analysis/sampling.h) and a
+/// record holds nothing that depends on threads or timing, so the records are byte-identical for
+/// any thread count and completion order. When the campaign completes, cases.jsonl is rewritten
+/// in index order (atomically), so the file itself is identical too.
+///
+/// Crash safety: each record is one line, appended with a single write() and fdatasync()'d
+/// before the next, under a lock. A kill (even -9) leaves every finished case on disk and at most
+/// one torn last line; resume drops a line that does not parse (and anything after it) and runs
+/// the missing cases only. The resolved study is stored as DIR/campaign_study.json; resuming
+/// with a different study is refused (ConfigError, exit 2).
+///
+/// Failure policy: every exception a case throws is caught inside the parallel region and becomes
+/// a record with status "error" and the exception's message; numerical outcomes (no stabilising
+/// Riccati solution, divergence, timeout) are statuses of sim::RunMetrics.
+///
+/// Peak wheel momentum is recorded as the run reached it under the case's own limits: a case
+/// whose wheels saturate records saturated = true and a peak at the envelope (H_max), not the
+/// momentum it would have demanded without a limit.
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/sampling.h"
+#include "sim/simulation.h"
+
+namespace tumbledock::analysis {
+
+/// What a case function returns: the run's metrics and the wheel envelope it ran with.
+struct CaseOutcome {
+  sim::RunMetrics metrics;
+  std::optional<double> wheel_momentum_limit;  ///< H_max of the case [N·m·s]; none: unlimited
+};
+/// Runs one case. Called concurrently from several threads: it must not share mutable state.
+using CaseFunction = std::function<CaseOutcome(const CaseParameters&)>;
+
+/// One finished case, as stored (one JSON object per line) and as used by the statistics.
+struct CaseRecord {
+  long index = 0;
+  std::string status;   ///< ok, not_captured, riccati_failure, diverged, error
+  std::string message;
+  bool captured = false;
+  bool saturated = false;
+  bool has_metrics = false;                 ///< false for status "error"
+  double peak_wheel_momentum = 0.0;         ///< [N·m·s]
+  std::optional<double> wheel_momentum_limit;  ///< [N·m·s]
+  std::vector<NamedValue> parameters;
+  std::string line;  ///< the JSON line as written (no newline)
+  /// Feasible: captured without saturating the wheels.
+  bool Feasible() const { return captured && !saturated; }
+};
+
+/// The record of a case: index, parameters, status, message and MODEL.md's metrics.
+CaseRecord MakeRecord(const CaseParameters& parameters, const CaseOutcome& outcome);
+/// The record of a case whose function threw.
+CaseRecord MakeErrorRecord(const CaseParameters& parameters, const std::string& message);
+/// Parses a journal line; nullopt when it is torn or not a record.
+std::optional<CaseRecord> ParseRecord(const std::string& line);
+
+struct CampaignOptions {
+  std::string directory;       ///< output folder (created by the caller)
+  int threads = 1;             ///< OpenMP threads (≥ 1)
+  bool resume = false;         ///< keep the journal's finished cases, run the missing ones
+  std::string study_text;      ///< the resolved study (stored; compared on resume)
+  bool quiet = false;          ///< no progress on stderr
+  std::string label;           ///< shown in progress lines
+  long stop_after = -1;        ///< testing aid: stop once this many new cases finished (−1: all)
+};
+
+struct CampaignRun {
+  std::vector<CaseRecord> records;  ///< every finished case, sorted by index
+  long resumed = 0;                 ///< cases found in the journal
+  long ran = 0;                     ///< cases run now
+  bool complete = false;            ///< every case of the design has a record
+  double wall_time = 0.0;           ///< of this invocation [s]
+};
+
+inline constexpr const char kJournalFile[] = "cases.jsonl";
+inline constexpr const char kStudyCopyFile[] = "campaign_study.json";
+
+/// Runs (or resumes) the campaign. Throws ConfigError when resuming a changed study.
+CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case,
+                        const CampaignOptions& options);
+
+}  // namespace tumbledock::analysis

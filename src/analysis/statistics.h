@@ -1,0 +1,37 @@
+#pragma once
+/// Campaign statistics, computed from the records in case-index order (never from a
+/// thread-order reduction, so they do not change with the thread count):
+///  - counts by status;
+///  - feasible fraction p̂ = x/n (feasible: captured and not saturated) with the Clopper–Pearson
+///    95% interval [B⁻¹(α/2; x, n−x+1), B⁻¹(1−α/2; x+1, n−x)] (B⁻¹ Boost.Math's beta quantile;
+///    0 when x = 0, 1 when x = n);
+///  - quantiles of the peak wheel momentum (linear interpolation between order statistics,
+///    Hyndman–Fan type 7) over the cases that produced metrics;
+///  - the worst case (largest peak wheel momentum; the lowest index among ties);
+///  - per varied parameter component, Pearson's correlation of the peak momentum with it
+///    (null when either has zero variance).
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "analysis/campaign.h"
+
+namespace tumbledock::analysis {
+
+struct ProportionInterval {
+  double estimate = 0.0;
+  double lower = 0.0;
+  double upper = 1.0;
+};
+/// Clopper–Pearson interval of x successes in n trials at confidence 1 − alpha.
+ProportionInterval ClopperPearson(long successes, long trials, double alpha = 0.05);
+
+/// Type-7 quantile of sorted values (p in [0, 1]); requires !sorted.empty().
+double Quantile(const std::vector<double>& sorted, double p);
+
+/// Pearson correlation; nullopt when n < 2 or a variance is zero.
+std::optional<double> Correlation(const std::vector<double>& x, const std::vector<double>& y);
+
+/// The `summary` object of a campaign report (schemas/report.schema.json).
+nlohmann::json Summarise(const std::vector<CaseRecord>& records_by_index, long planned_cases);
+
+}  // namespace tumbledock::analysis

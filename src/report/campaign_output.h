@@ -1,0 +1,28 @@
+#pragma once
+/// Outputs of a campaign (montecarlo, sweep): the `result` object of report.json and the gnuplot
+/// figures — peak wheel momentum per case against H_max (paper Figs. 10, 11, 15, 16), the peak
+/// against each varied parameter, feasible/infeasible cases in the plane of the first two varied
+/// parameters, and the sweep curve (Fig. 17). Data for the figures: DIR/campaign_cases.dat.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/campaign.h"
+#include "analysis/sampling.h"
+
+namespace tumbledock::report {
+
+/// The varied scalar components of a design ("name" or "name[k]" for vectors), in order.
+std::vector<std::string> VariedComponents(const analysis::CampaignDesign& design);
+
+/// Writes campaign_cases.dat and campaign_plots.gp and runs gnuplot; returns the PNGs written.
+std::vector<std::string> PlotCampaign(const std::string& directory, const std::string& title,
+                                      const analysis::CampaignDesign& design,
+                                      const std::vector<analysis::CaseRecord>& records,
+                                      std::string* warning);
+
+/// The `result` object of a campaign report (schemas/report.schema.json, campaign_result).
+nlohmann::json CampaignResultJson(const analysis::CampaignDesign& design,
+                                  const analysis::CampaignRun& run, const nlohmann::json& files);
+
+}  // namespace tumbledock::report
