@@ -254,26 +254,32 @@ TEST(SdreController, FailedSolveFallsBackToPreviousGainOrFeedforward) {
   ASSERT_TRUE(previous.gain_valid);
   ASSERT_FALSE(previous.gain_from_previous);
 
-  SdreSettings settings = DefaultSdreSettings(model);
-  settings.care.residual_tolerance = 0.0;  // no residual is exactly zero: every solve fails
-  const SdreController failing(model, settings);
-  const ControlStep alone = failing.Compute(1.0, s);
-  EXPECT_NE(alone.care_status, riccati::CareStatus::kSuccess);
+  // At a 180° attitude error (q4 = 0) A_qω = ½[q_v×] is singular: the q_v component along the
+  // rotation axis has no dynamics and no input (eigenvalue 0, uncontrollable, weighted by Q), so
+  // no stabilising CARE solution exists — a genuine failure, independent of solver tolerances.
+  const SdreController& failing = good;
+  dynamics::PlantState s180 = s;
+  s180.q_CI = math::QuaternionMultiply(Vector4d(1.0, 0.0, 0.0, 0.0), s.q_DI);
+  const ControlStep alone = failing.Compute(1.0, s180);
+  EXPECT_NE(alone.care_status, riccati::CareStatus::kSuccess)
+      << "residual " << alone.care_relative_residual << ", max Re λ "
+      << alone.care_max_closed_loop_real_part;
+  std::printf("180° error: CARE status '%s'\n", riccati::ToString(alone.care_status));
   EXPECT_FALSE(alone.gain_valid);
   EXPECT_TRUE(alone.u.allFinite());
   EXPECT_LT((alone.u - alone.u_ff).norm(), kRoundOff) << "feedforward only";
   EXPECT_TRUE(alone.command.F_C.allFinite() && alone.command.tau_w_C.allFinite());
 
-  const ControlStep reused = failing.Compute(1.0, s, &previous);
+  const ControlStep reused = failing.Compute(1.0, s180, &previous);
   EXPECT_TRUE(reused.gain_valid);
   EXPECT_TRUE(reused.gain_from_previous);
   EXPECT_EQ(reused.gain, previous.gain);
-  const SdcModel sdc = failing.Factorise(1.0, s);
+  const SdcModel sdc = failing.Factorise(1.0, s180);
   EXPECT_LT((reused.u - (reused.u_ff + failing.PhysicalInput(sdc, -(previous.gain * reused.x))))
                 .norm(),
             kRoundOff);
   // The reused gain carries over a second failure.
-  const ControlStep again = failing.Compute(1.1, s, &reused);
+  const ControlStep again = failing.Compute(1.1, s180, &reused);
   EXPECT_TRUE(again.gain_from_previous);
   EXPECT_EQ(again.gain, previous.gain);
 }
