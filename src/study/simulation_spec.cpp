@@ -243,8 +243,16 @@ sim::ControlLaw MakeControlLaw(const SimulationSpec& spec, const dynamics::Plant
       // (SdreSettings::assumed_thrust_offset_C); it is shared, immutable, by every copy of the law.
       auto controller =
           std::make_shared<const control::SdreController>(spec.plant, spec.control.sdre);
-      return [controller](double t, const dynamics::PlantState& state) {
-        return controller->Compute(t, state);
+      // Per-run memory: the last step, so that a failed Riccati solve reuses the last good gain.
+      // Each run builds its own law, so this state is never shared between threads.
+      auto previous = std::make_shared<control::ControlStep>();
+      auto has_previous = std::make_shared<bool>(false);
+      return [controller, previous, has_previous](double t, const dynamics::PlantState& state) {
+        control::ControlStep step =
+            controller->Compute(t, state, *has_previous ? previous.get() : nullptr);
+        *previous = step;
+        *has_previous = true;
+        return step;
       };
     }
   }
