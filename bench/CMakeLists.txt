@@ -8,3 +8,8 @@ if(TARGET tumbledock_riccati_test_support)
     tumbledock::riccati tumbledock_riccati_test_support benchmark::benchmark)
   tumbledock_target_defaults(riccati_bench)
 endif()
+
+# Campaign engine: a reduced spherical Monte Carlo on 1 and 2 threads (speed-up), issue 4.
+add_executable(campaign_bench campaign_bench.cpp)
+target_link_libraries(campaign_bench PRIVATE tumbledock::study benchmark::benchmark)
+tumbledock_target_defaults(campaign_bench)

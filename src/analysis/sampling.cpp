@@ -137,9 +137,11 @@ std::vector<double> CaseSampler::UnitPoint(long index) const {
       break;
     }
     case Sampling::kSobol: {
-      if (dimensions_ == 0) break;
+      // Boost's engine skips the origin (seed(k) yields point k + 1 of the sequence), so case 0
+      // is the origin and case i ≥ 1 is seed(i − 1): cases 0..2^m − 1 are the standard net.
+      if (dimensions_ == 0 || index == 0) break;
       boost::random::sobol engine(static_cast<std::size_t>(dimensions_));
-      engine.seed(static_cast<boost::uint_least64_t>(index));
+      engine.seed(static_cast<boost::uint_least64_t>(index - 1));
       for (int j = 0; j < dimensions_; ++j) {
         // 64-bit Sobol integers → the top 53 bits as a double in [0, 1).
         u[static_cast<std::size_t>(j)] = static_cast<double>(engine() >> 11) * kUnitSpacing;

@@ -53,6 +53,12 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   }
   reader.ThrowIfIssues();
   study.resolved = reader.resolved();
+  if (study.IsCampaign() && study.assumed_misalignment_follows_true &&
+      study.simulation.control.mode == ControlMode::kSdre) {
+    // Absent means "each case's true misalignment"; the resolved default (the base case's) would
+    // freeze the belief when the study is reloaded (rerun, resume).
+    study.resolved["control"]["sdre"].erase("assumed_misalignment");
+  }
   return study;
 }
 

@@ -58,7 +58,7 @@ CaseOutcome Synthetic(const CaseParameters& p) {
   return o;
 }
 
-CampaignRun Run(const std::string& dir, int threads, bool resume, long stop_after = -1,
+CampaignRun RunSynthetic(const std::string& dir, int threads, bool resume, long stop_after = -1,
                 const std::string& study = "{\"study\": 1}") {
   CampaignOptions o;
   o.directory = dir;
@@ -73,8 +73,8 @@ CampaignRun Run(const std::string& dir, int threads, bool resume, long stop_afte
 TEST(CampaignEngine, RecordsAreByteIdenticalForOneAndTwoThreads) {
   const std::string one = Fresh("engine-1");
   const std::string two = Fresh("engine-2");
-  const CampaignRun a = Run(one, 1, false);
-  const CampaignRun b = Run(two, 2, false);
+  const CampaignRun a = RunSynthetic(one, 1, false);
+  const CampaignRun b = RunSynthetic(two, 2, false);
   ASSERT_TRUE(a.complete);
   ASSERT_TRUE(b.complete);
   EXPECT_EQ(Read(one + "/cases.jsonl"), Read(two + "/cases.jsonl"));
@@ -83,7 +83,7 @@ TEST(CampaignEngine, RecordsAreByteIdenticalForOneAndTwoThreads) {
 
 TEST(CampaignEngine, AThrowingCaseIsARecordAndTheCampaignCompletes) {
   const std::string dir = Fresh("engine-throw");
-  const CampaignRun run = Run(dir, 2, false);
+  const CampaignRun run = RunSynthetic(dir, 2, false);
   ASSERT_TRUE(run.complete);
   ASSERT_EQ(run.records.size(), 40u);
   EXPECT_EQ(run.records[3].status, "error");
@@ -94,11 +94,11 @@ TEST(CampaignEngine, AThrowingCaseIsARecordAndTheCampaignCompletes) {
 TEST(CampaignEngine, ResumeAfterAStopEqualsAnUninterruptedRun) {
   const std::string whole = Fresh("engine-whole");
   const std::string parts = Fresh("engine-parts");
-  Run(whole, 1, false);
-  const CampaignRun first = Run(parts, 2, false, 11);
+  RunSynthetic(whole, 1, false);
+  const CampaignRun first = RunSynthetic(parts, 2, false, 11);
   EXPECT_FALSE(first.complete);
   EXPECT_GE(first.records.size(), 11u);
-  const CampaignRun rest = Run(parts, 2, true);
+  const CampaignRun rest = RunSynthetic(parts, 2, true);
   EXPECT_TRUE(rest.complete);
   EXPECT_EQ(rest.resumed + rest.ran, 40);
   EXPECT_EQ(Read(whole + "/cases.jsonl"), Read(parts + "/cases.jsonl"));
@@ -107,13 +107,13 @@ TEST(CampaignEngine, ResumeAfterAStopEqualsAnUninterruptedRun) {
 TEST(CampaignEngine, ResumeDropsATornLastLine) {
   const std::string whole = Fresh("engine-torn-whole");
   const std::string torn = Fresh("engine-torn");
-  Run(whole, 1, false);
-  Run(torn, 1, false, 5);
+  RunSynthetic(whole, 1, false);
+  RunSynthetic(torn, 1, false, 5);
   {
     std::ofstream out(torn + "/cases.jsonl", std::ios::app);
     out << "{\"index\": 17, \"status\": \"ok\", \"parame";  // a kill mid-write
   }
-  const CampaignRun rest = Run(torn, 2, true);
+  const CampaignRun rest = RunSynthetic(torn, 2, true);
   EXPECT_EQ(rest.resumed, 5);
   EXPECT_TRUE(rest.complete);
   EXPECT_EQ(Read(whole + "/cases.jsonl"), Read(torn + "/cases.jsonl"));
@@ -121,9 +121,9 @@ TEST(CampaignEngine, ResumeDropsATornLastLine) {
 
 TEST(CampaignEngine, ResumeOfAChangedStudyIsRefused) {
   const std::string dir = Fresh("engine-changed");
-  Run(dir, 1, false, 3);
+  RunSynthetic(dir, 1, false, 3);
   try {
-    Run(dir, 1, true, -1, "{\"study\": 2}");
+    RunSynthetic(dir, 1, true, -1, "{\"study\": 2}");
     FAIL() << "resume of a changed study must throw";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("changed"), std::string::npos) << e.what();
