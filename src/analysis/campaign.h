@@ -17,7 +17,8 @@
 /// before the next, under a lock. A kill (even -9) leaves every finished case on disk and at most
 /// one torn last line; resume drops a line that does not parse (and anything after it) and runs
 /// the missing cases only. The resolved study is stored as DIR/campaign_study.json; resuming
-/// with a different study is refused (ConfigError, exit 2).
+/// with a different study is refused (ConfigError, exit 2). Without resume, the folder's journal
+/// is started afresh. Memory: one record (≈ 1–2 kB of JSON) per case, never a trajectory.
 ///
 /// Failure policy: every exception a case throws is caught inside the parallel region and becomes
 /// a record with status "error" and the exception's message; numerical outcomes (no stabilising
