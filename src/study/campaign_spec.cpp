@@ -206,8 +206,7 @@ analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uin
       design.grid.push_back(ReadAxis(r, name, *info));
       cases *= std::max<long>(1, static_cast<long>(design.grid.back().values.size()));
     }
-    design.cases = cases;
-    r.resolved()[json::json_pointer("/campaign/cases")] = cases;
+    design.cases = cases;  // not written into the resolved study: a sweep must not give it
     return design;
   }
   if (section.contains("grid")) {

@@ -149,6 +149,10 @@ TEST(CampaignCli, NumericallyFailingCasesAreRecordsAndTheCampaignCompletes) {
   EXPECT_EQ(result["summary"]["sweep_curve"][0]["status"], "diverged");
   EXPECT_NE(result["summary"]["sweep_curve"][1]["status"], "diverged");
   EXPECT_TRUE(fs::exists(dir + "/out/sweep.png"));
+  // A sweep's case reruns too (the stored resolved study loads again).
+  const ToolResult rerun = RunTool("rerun '" + dir + "/out' --case 1 --quiet");
+  EXPECT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_TRUE(ReportResult(dir + "/out/case-1")["campaign_case"]["matches_record"].get<bool>());
 }
 
 TEST(CampaignCli, BadCampaignSectionsExitWithTwoAndTheirPointer) {
