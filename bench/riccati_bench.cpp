@@ -135,8 +135,11 @@ void BM_ClosedLoopMaxRealPart(benchmark::State& state) {
     closed.push_back(c.A - G * r.P);
   }
   std::size_t i = 0;
+  const bool lapack = state.range(0) != 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(tumbledock::riccati::internal::MaxRealEigenvalue<12>(closed[i]));
+    benchmark::DoNotOptimize(
+        lapack ? tumbledock::riccati::internal::MaxRealEigenvalue<12>(closed[i])
+               : tumbledock::riccati::internal::MaxRealEigenvalueEigen<12>(closed[i]));
     i = (i + 1) % closed.size();
   }
 }
@@ -165,7 +168,8 @@ BENCHMARK(BM_SolveCareBlockDiagonal);
 BENCHMARK(BM_Sb02md)->Arg(1)->ArgName("scaled");
 BENCHMARK(BM_Sb02md)->Arg(0)->ArgName("scaled");
 BENCHMARK(BM_Sb02od);
-BENCHMARK(BM_ClosedLoopMaxRealPart);
+BENCHMARK(BM_ClosedLoopMaxRealPart)->Arg(0)->ArgName("eigen");
+BENCHMARK(BM_ClosedLoopMaxRealPart)->Arg(1)->ArgName("lapack");
 BENCHMARK(BM_RelativeResidual);
 
 }  // namespace

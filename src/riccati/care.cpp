@@ -117,15 +117,18 @@ CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matri
       internal::MatN<N> Q_sym;
       internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym);
       internal::MatN<N> A_closed;
-      result.relative_residual = internal::RelativeResidual<N>(A, G, Q_sym, result.P, A_closed);
+      const internal::Residuals residuals =
+          internal::ComputeResiduals<N>(A, G, Q_sym, result.P, A_closed);
+      result.relative_residual = residuals.relative;
+      result.normalized_residual = residuals.normalized;
       result.max_closed_loop_real_part =
           std::max(first.max_closed_loop_real_part, second.max_closed_loop_real_part);
       result.status = worse.status;
       result.detail = worse.detail;
       if (result.status == CareStatus::kSuccess &&
-          !(result.relative_residual <= options.residual_tolerance)) {
+          !internal::ResidualAccepted(residuals.relative, residuals.normalized, options)) {
         result.status = CareStatus::kResidualTooLarge;
-        result.detail = "relative residual above tolerance";
+        result.detail = "residual above tolerance";
       }
       return result;
     }

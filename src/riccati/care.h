@@ -28,7 +28,7 @@
 ///  * Block split: exactly block-diagonal (A, B, Q, R) with leading blocks n/2 × m/2 are
 ///    solved as two independent CAREs (recursively), P = diag(P1, P2).
 /// Diagnostics for every solve: relative residual (see CareOptions::residual_tolerance) and
-/// max Re λ(A − G·P) of the returned P (Eigen's real Schur form of the n×n closed loop,
+/// max Re λ(A − G·P) of the returned P (LAPACK dgehrd + dhseqr on the n×n closed loop,
 /// eigenvalues only).
 /// Thread safety: all functions are reentrant (no static state).
 #include <Eigen/Dense>
@@ -55,10 +55,16 @@ const char* ToString(CareMethod method);
 
 struct CareOptions {
   /// Accept a solution when ‖AᵀP+PA−PBR⁻¹BᵀP+Q‖_F / max(‖Q‖_F, floor) is below this, where
-  /// floor = 1e-3·(2‖PA‖_F + ‖PGP‖_F) (so Q = 0 does not divide by zero; for any Q that is not
-  /// tiny against the terms of the equation the denominator is ‖Q‖_F).
+  /// floor = 1e-8·(2‖PA‖_F + ‖PGP‖_F) only matters for Q ≈ 0 (no division by zero) ...
   double residual_tolerance = 1e-10;
-  /// Doubling stops when the relative change of its iterate falls below this.
+  /// ... or when the residual is at the rounding level of the equation's terms,
+  /// ‖R(P)‖_F / (‖Q‖_F + 2‖PA‖_F + ‖PGP‖_F) ≤ this (a backward error: P solves exactly a CARE
+  /// whose terms are perturbed by this relative amount). Needed because ‖R(P)‖/‖Q‖ of the
+  /// correctly rounded P is ≈ ε·(2‖A‖‖P‖ + ‖G‖‖P‖²)/‖Q‖, which exceeds 1e-10 for large ‖P‖
+  /// (e.g. the SDRE weights R_F = 100 give ‖P‖ ≈ 1e4–1e5: docs/riccati.md). 0 disables it.
+  double normalized_residual_tolerance = 1e-12;
+  /// Doubling stops when the relative change of its iterate falls below this (or, once
+  /// quadratic convergence is visible, when the predicted next change does).
   double doubling_tolerance = 1e-14;
   int max_doubling_iterations = 60;
   bool allow_fast_path = true;    ///< try SDA first, fall back to Schur on failure
@@ -74,7 +80,11 @@ struct CareOptions {
   double imaginary_axis_tolerance = 1e-8;
   /// Schur: X1 with reciprocal condition estimate below this counts as singular.
   double min_x1_rcond = 1e-13;
-  bool schur_balance = true;  ///< Schur: symplectic diagonal balancing of H (besides ρ)
+  bool schur_balance = false;  ///< Schur: symplectic diagonal balancing of H (measured: no gain on SDRE data)
+  /// Schur: Newton (Kleinman) refinement steps of P, each solving the Lyapunov equation
+  /// (A − GP)ᵀ·ΔP + ΔP·(A − GP) = −R(P) by LAPACK dgees + dtrsyl; a step is kept only if it
+  /// lowers the residual.
+  int schur_refinement_steps = 1;
 };
 
 template <int N>
@@ -84,6 +94,7 @@ struct CareResult {
   CareMethod method = CareMethod::kSchur;  ///< method that produced P
   bool fell_back = false;                  ///< the fast path failed and Schur was used
   double relative_residual = 0.0;          ///< as defined in CareOptions
+  double normalized_residual = 0.0;        ///< as defined in CareOptions
   int iterations = 0;  ///< doubling iterations spent, also by a failed fast path (0: Schur only)
   double max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·R⁻¹·Bᵀ·P) [1/s]
   double doubling_shift = 0.0;             ///< γ used by the doubling method (0 otherwise) [1/s]

@@ -11,15 +11,19 @@
 /// squares the transformed spectrum: ‖H_k − P‖ = O(ρ^(2^k)), ρ = max |μ| over the stable λ.
 /// Implementation: one LU of T, Y1 = T⁻¹E, Y2 = T⁻¹G (symmetric), then
 ///     E⁺ = E·Y1,  G⁺ = G + E·Y2·Eᵀ,  H⁺ = H + Eᵀ·(H·Y1).
-/// Stops when ‖H⁺ − H‖_F ≤ doubling_tolerance·‖H⁺‖_F.
+/// Stops when ‖H⁺ − H‖_F ≤ doubling_tolerance·‖H⁺‖_F, or when quadratic convergence predicts
+/// that the next change would be below it (saves the last, confirming iteration).
 ///
 /// Shift: ρ is smallest when γ is near the geometric mean of the |λ| (for real λ in [a, b]
-/// the optimum is √(ab)); the geometric mean of all 2n |λ(H)| is |det H|^(1/2n) (one 2n×2n
-/// LU), clipped to [1e-6, 1]·‖H‖_F. If A_γ or V is nearly singular γ is doubled (≤ 3 times).
+/// the optimum is √(ab)); the geometric mean of all 2n |λ(H)| is |det H|^(1/2n) (n×n
+/// Cholesky work when Q ≻ 0, else one 2n×2n elimination), clipped to [1e-6, 1]·‖H‖_F. On
+/// the SDRE instances it needs within one iteration of the best γ of a scan. If A_γ or V is
+/// nearly singular γ is doubled (≤ 3 times).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 
 #include "riccati/care.h"
@@ -36,15 +40,19 @@ constexpr int kMaxShiftRetries = 3;
 constexpr double kMinShiftFraction = 1e-6;
 /// An iterate this large (relative to ‖Q‖ + 1) is treated as divergence.
 constexpr double kDivergenceNorm = 1e150;
+/// The predicted-change stop is used only once the relative change is below this.
+constexpr double kQuadraticRegimeChange = 1e-8;
 
-/// Geometric mean of |λ(H)|, |det H|^(1/2n), from Gaussian elimination with partial pivoting
-/// on H = [A, −G; −Q, −Aᵀ] (plain loops on a stack array: only the pivots are needed).
+/// log|det H| by Gaussian elimination with partial pivoting on the 2n×2n H (plain loops on a
+/// stack array: only the pivots are needed). Returns false if H is singular.
 template <int N>
-double AutomaticShift(const internal::MatN<N>& A, const internal::MatN<N>& G,
-                      const internal::MatN<N>& Q) {
+bool LogAbsDetHamiltonian(const internal::MatN<N>& A, const internal::MatN<N>& G,
+                          const internal::MatN<N>& Q, double& log_det) {
   constexpr int kN2 = 2 * N;
   std::array<double, kN2 * kN2> h{};  // column-major
-  const auto at = [&h](int i, int j) -> double& { return h[static_cast<std::size_t>(i + kN2 * j)]; };
+  const auto at = [&h](int i, int j) -> double& {
+    return h[static_cast<std::size_t>(i + kN2 * j)];
+  };
   for (int j = 0; j < N; ++j) {
     for (int i = 0; i < N; ++i) {
       at(i, j) = A(i, j);
@@ -53,21 +61,14 @@ double AutomaticShift(const internal::MatN<N>& A, const internal::MatN<N>& G,
       at(i + N, j + N) = -A(j, i);
     }
   }
-  double h_norm_sq = 0.0;
-  for (const double x : h) h_norm_sq += x * x;
-  const double h_norm = std::sqrt(h_norm_sq);
-  double log_det = 0.0;
-  bool det_ok = h_norm > 0.0 && std::isfinite(h_norm);
-  for (int k = 0; k < kN2 && det_ok; ++k) {
+  log_det = 0.0;
+  for (int k = 0; k < kN2; ++k) {
     int pivot = k;
     for (int i = k + 1; i < kN2; ++i) {
       if (std::abs(at(i, k)) > std::abs(at(pivot, k))) pivot = i;
     }
     const double u = at(pivot, k);
-    if (!(std::abs(u) > 0.0)) {
-      det_ok = false;
-      break;
-    }
+    if (!(std::abs(u) > 0.0) || !std::isfinite(u)) return false;
     log_det += std::log(std::abs(u));
     if (pivot != k) {
       for (int j = k; j < kN2; ++j) std::swap(at(k, j), at(pivot, j));
@@ -79,6 +80,37 @@ double AutomaticShift(const internal::MatN<N>& A, const internal::MatN<N>& G,
       for (int i = k + 1; i < kN2; ++i) at(i, j) -= at(i, k) * ukj;
     }
   }
+  return true;
+}
+
+/// Geometric mean of |λ(H)|, |det H|^(1/2n). With Q ≻ 0 it costs n×n work only:
+/// H·J = [G, A; Aᵀ, −Q] (J = [0 I; −I 0], det J = 1), and by the Schur complement of −Q,
+/// |det H| = det Q · det(G + A·Q⁻¹·Aᵀ). Otherwise one 2n×2n elimination.
+template <int N>
+double AutomaticShift(const internal::MatN<N>& A, const internal::MatN<N>& G,
+                      const internal::MatN<N>& Q) {
+  using Mat = internal::MatN<N>;
+  constexpr int kN2 = 2 * N;
+  const double a_norm = A.norm();
+  const double h_norm =
+      std::sqrt(2.0 * a_norm * a_norm + G.squaredNorm() + Q.squaredNorm());
+  double log_det = 0.0;
+  bool det_ok = false;
+  const Eigen::LLT<Mat> llt_q(Q);
+  if (llt_q.info() == Eigen::Success) {
+    Mat W = A.transpose();
+    llt_q.matrixL().solveInPlace(W);  // L⁻¹·Aᵀ, so A·Q⁻¹·Aᵀ = Wᵀ·W
+    Mat S = G;
+    S.noalias() += W.transpose() * W;
+    const Eigen::LLT<Mat> llt_s(S);
+    if (llt_s.info() == Eigen::Success) {
+      const Eigen::Matrix<double, N, 1> lq = llt_q.matrixLLT().diagonal();
+      const Eigen::Matrix<double, N, 1> ls = llt_s.matrixLLT().diagonal();
+      log_det = 2.0 * (lq.array().log().sum() + ls.array().log().sum());
+      det_ok = std::isfinite(log_det);
+    }
+  }
+  if (!det_ok) det_ok = LogAbsDetHamiltonian<N>(A, G, Q, log_det);
   // det H = 0 means an eigenvalue at 0 (no stabilising solution anyway): any γ will do.
   double gamma = det_ok ? std::exp(log_det / kN2) : h_norm / kN2;
   if (!(gamma > 0.0) || !std::isfinite(gamma)) gamma = 1.0;
@@ -142,41 +174,52 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
     return result;
   }
 
-  // Doubling.
+  // Doubling. The increments of G and H are symmetric: only their lower triangles are
+  // formed (Eigen's triangular product), then mirrored, so G_k and H_k stay exactly symmetric.
   const double divergence_norm = kDivergenceNorm * (1.0 + Q_sym.norm());
   bool converged = false;
+  double previous_change = std::numeric_limits<double>::infinity();
   for (int k = 1; k <= options.max_doubling_iterations; ++k) {
     Mat T = I;
     T.noalias() += Gk * Hk;
     const Eigen::PartialPivLU<Mat> lu_t(T);
-    const Mat Y1 = lu_t.solve(E);
-    const Mat Y2 = lu_t.solve(Gk);
+    const Mat Y1 = lu_t.solve(E);   // T⁻¹·E
+    const Mat Y2 = lu_t.solve(Gk);  // T⁻¹·G (symmetric)
     Mat HY1;
     HY1.noalias() = Hk * Y1;
-    Mat dH;
-    dH.noalias() = E.transpose() * HY1;
     Mat EY2;
     EY2.noalias() = E * Y2;
-    Mat dG;
-    dG.noalias() = EY2 * E.transpose();
+    Mat dH_lower = Mat::Zero();
+    dH_lower.template triangularView<Eigen::Lower>() = E.transpose() * HY1;
+    Mat dG_lower = Mat::Zero();
+    dG_lower.template triangularView<Eigen::Lower>() = EY2 * E.transpose();
     Mat E_next;
     E_next.noalias() = E * Y1;
     E = E_next;
-    Hk += 0.5 * (dH + dH.transpose());
-    Gk += 0.5 * (dG + dG.transpose());
+    const Mat dH = dH_lower.template selfadjointView<Eigen::Lower>();
+    Hk += dH;
+    Gk += Mat(dG_lower.template selfadjointView<Eigen::Lower>());
     result.iterations = k;
     const double h_norm = Hk.norm();
-    const double change = dH.norm();
+    const double change = dH.norm() / h_norm;
     if (!std::isfinite(h_norm) || !std::isfinite(change) || !Gk.allFinite() ||
         h_norm > divergence_norm) {
       result.status = CareStatus::kNotConverged;
       result.detail = "doubling iterate not finite or diverging";
       return result;
     }
-    if (change <= options.doubling_tolerance * h_norm) {
+    // Quadratic convergence: change_k ≈ c·μ^(2^k), so the next change is predicted as
+    // change_k³ / change_{k−1}²; stop when it is below the tolerance too, once the
+    // quadratic regime is visible (change_k ≤ change_{k−1}^1.5) and the change is small.
+    const double predicted_next =
+        change * change * change / (previous_change * previous_change);
+    if (change <= options.doubling_tolerance ||
+        (change <= kQuadraticRegimeChange && change <= std::pow(previous_change, 1.5) &&
+         predicted_next <= options.doubling_tolerance)) {
       converged = true;
       break;
     }
+    previous_change = change;
   }
   result.P = Hk;
   if (!converged) {

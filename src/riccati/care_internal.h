@@ -5,10 +5,13 @@
 ///    max Re λ(A − G·P), then the final status.
 /// All fixed-size Eigen, no heap allocation.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include <Eigen/Dense>
+#include <lapacke.h>
 
 #include "riccati/care.h"
 
@@ -21,8 +24,9 @@ namespace tumbledock::riccati::internal {
 
 /// Q and R are built symmetric by callers; allow only rounding-level asymmetry.
 inline constexpr double kSymmetryTolerance = 1e-12;
-/// Floor of the residual denominator as a fraction of the equation's terms (Q = 0 case).
-inline constexpr double kResidualFloorFraction = 1e-3;
+/// Floor of the relative-residual denominator as a fraction of the equation's terms: only
+/// matters when ‖Q‖ is negligible (Q = 0), never for ‖Q‖ within 1e8 of the terms.
+inline constexpr double kResidualFloorFraction = 1e-8;
 
 template <int N>
 using MatN = Eigen::Matrix<double, N, N>;
@@ -54,10 +58,10 @@ const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, 
   return nullptr;
 }
 
-/// max Re λ(X): Eigen's real Schur form without Schur vectors; a 2×2 diagonal block holds a
-/// complex pair whose real part is half its trace.
+/// max Re λ(X) by Eigen's real Schur form without Schur vectors; a 2×2 diagonal block holds
+/// a complex pair whose real part is half its trace. (Kept for comparison and as fallback.)
 template <int N>
-double MaxRealEigenvalue(const MatN<N>& X) {
+double MaxRealEigenvalueEigen(const MatN<N>& X) {
   if constexpr (N == 1) {
     return X(0, 0);
   } else {
@@ -79,10 +83,43 @@ double MaxRealEigenvalue(const MatN<N>& X) {
   }
 }
 
-/// Relative residual of P as defined in CareOptions; also returns A − G·P.
+/// max Re λ(X): LAPACK dgehrd (Hessenberg form) + dhseqr (JOB='E', COMPZ='N': eigenvalues
+/// only, small-matrix double-shift QR dlahqr), workspaces on the stack. About 2–3× cheaper
+/// than Eigen's RealSchur for n = 12 (bench/riccati_bench.cpp).
 template <int N>
-double RelativeResidual(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const MatN<N>& P,
-                        MatN<N>& A_closed) {
+double MaxRealEigenvalue(const MatN<N>& X) {
+  if constexpr (N == 1) {
+    return X(0, 0);
+  } else {
+    constexpr int kLwork = 32 * N;
+    MatN<N> h = X;
+    std::array<double, N> tau{};
+    std::array<double, N> wr{};
+    std::array<double, N> wi{};
+    std::array<double, kLwork> work{};
+    double z_unused = 0.0;
+    lapack_int info = LAPACKE_dgehrd_work(LAPACK_COL_MAJOR, N, 1, N, h.data(), N, tau.data(),
+                                          work.data(), kLwork);
+    if (info == 0) {
+      info = LAPACKE_dhseqr_work(LAPACK_COL_MAJOR, 'E', 'N', N, 1, N, h.data(), N, wr.data(),
+                                 wi.data(), &z_unused, 1, work.data(), kLwork);
+    }
+    if (info != 0) return MaxRealEigenvalueEigen<N>(X);
+    double max_real = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < N; ++i) max_real = std::max(max_real, wr[static_cast<std::size_t>(i)]);
+    return max_real;
+  }
+}
+
+/// Both residual measures of P (see CareOptions); also returns A − G·P.
+struct Residuals {
+  double relative = 0.0;    ///< ‖R(P)‖_F / max(‖Q‖_F, floor)
+  double normalized = 0.0;  ///< ‖R(P)‖_F / (‖Q‖_F + 2‖PA‖_F + ‖PGP‖_F)
+};
+
+template <int N>
+Residuals ComputeResiduals(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q,
+                           const MatN<N>& P, MatN<N>& A_closed) {
   MatN<N> PA;
   PA.noalias() = P * A;
   MatN<N> GP;
@@ -91,10 +128,28 @@ double RelativeResidual(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, co
   PGP.noalias() = P * GP;
   A_closed = A - GP;
   const MatN<N> residual = PA.transpose() + PA - PGP + Q;
-  const double denominator =
-      std::max({Q.norm(), kResidualFloorFraction * (2.0 * PA.norm() + PGP.norm()),
-                std::numeric_limits<double>::min()});
-  return residual.norm() / denominator;
+  const double residual_norm = residual.norm();
+  const double q_norm = Q.norm();
+  const double terms = 2.0 * PA.norm() + PGP.norm();
+  Residuals r;
+  r.relative = residual_norm / std::max({q_norm, kResidualFloorFraction * terms,
+                                         std::numeric_limits<double>::min()});
+  r.normalized =
+      residual_norm / std::max(q_norm + terms, std::numeric_limits<double>::min());
+  return r;
+}
+
+/// Relative residual of P as defined in CareOptions; also returns A − G·P.
+template <int N>
+double RelativeResidual(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const MatN<N>& P,
+                        MatN<N>& A_closed) {
+  return ComputeResiduals<N>(A, G, Q, P, A_closed).relative;
+}
+
+/// True if the residuals pass either tolerance of the options.
+inline bool ResidualAccepted(double relative, double normalized, const CareOptions& options) {
+  return relative <= options.residual_tolerance ||
+         normalized <= options.normalized_residual_tolerance;
 }
 
 /// Fills residual and closed-loop diagnostics and decides the final status of a P that a
@@ -103,7 +158,9 @@ template <int N>
 void FinishCare(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const CareOptions& options,
                 CareResult<N>& result) {
   MatN<N> A_closed;
-  result.relative_residual = RelativeResidual<N>(A, G, Q, result.P, A_closed);
+  const Residuals r = ComputeResiduals<N>(A, G, Q, result.P, A_closed);
+  result.relative_residual = r.relative;
+  result.normalized_residual = r.normalized;
   result.max_closed_loop_real_part = MaxRealEigenvalue<N>(A_closed);
   if (!result.P.allFinite() || !std::isfinite(result.relative_residual)) {
     result.status = CareStatus::kNotConverged;
@@ -111,9 +168,9 @@ void FinishCare(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const Care
   } else if (!(result.max_closed_loop_real_part < 0.0)) {
     result.status = CareStatus::kNoStabilisingSolution;
     result.detail = "closed loop A - G*P is not Hurwitz";
-  } else if (!(result.relative_residual <= options.residual_tolerance)) {
+  } else if (!ResidualAccepted(r.relative, r.normalized, options)) {
     result.status = CareStatus::kResidualTooLarge;
-    result.detail = "relative residual above tolerance";
+    result.detail = "residual above tolerance";
   } else {
     result.status = CareStatus::kSuccess;
   }

@@ -14,6 +14,10 @@
 ///     n selected (sdim = n), dgees info = 0.
 ///  5. [X1; X2] = U(:, 0:n): solve X1ᵀ·P'ᵀ = X2ᵀ (Eigen LU with partial pivoting, its
 ///     reciprocal condition estimate guards a singular X1), symmetrise, undo 2 and 1.
+///  6. Newton (Kleinman) refinement (options.schur_refinement_steps): Lyapunov equation of
+///     the closed loop by LAPACK dgees (n×n, unordered) + dtrsyl. Brings the residual of the
+///     Schur P to the level of the doubling method (the Schur vectors carry O(ε·‖H‖) errors
+///     that the subspace solve amplifies by cond(X1)).
 #include <array>
 #include <cmath>
 
@@ -63,6 +67,62 @@ Eigen::Matrix<double, N, 1> SymplecticBalance(const internal::MatN<N>& A,
     if (!changed) break;
   }
   return d;
+}
+
+/// R(P) = AᵀP + PA − PGP + Q and A − G·P.
+template <int N>
+internal::MatN<N> Residual(const internal::MatN<N>& A, const internal::MatN<N>& G,
+                           const internal::MatN<N>& Q, const internal::MatN<N>& P,
+                           internal::MatN<N>& A_closed) {
+  internal::MatN<N> PA;
+  PA.noalias() = P * A;
+  internal::MatN<N> GP;
+  GP.noalias() = G * P;
+  A_closed = A - GP;
+  internal::MatN<N> R = PA.transpose() + PA + Q;
+  R.noalias() -= P * GP;
+  return R;
+}
+
+/// One Newton (Kleinman) step P ← P + ΔP with (A − GP)ᵀΔP + ΔP(A − GP) = −R(P), solved by
+/// the real Schur form A − GP = U·T·Uᵀ (LAPACK dgees, no ordering) and the triangular
+/// Sylvester solver dtrsyl (Bartels–Stewart). Newton's residual is R(P + ΔP) = −ΔP·G·ΔP.
+/// Keeps the step only if the residual norm decreases. Returns true if P changed.
+template <int N>
+bool NewtonRefine(const internal::MatN<N>& A, const internal::MatN<N>& G,
+                  const internal::MatN<N>& Q, internal::MatN<N>& P) {
+  using Mat = internal::MatN<N>;
+  constexpr int kLwork = 40 * N;
+  Mat A_closed;
+  const Mat R0 = Residual<N>(A, G, Q, P, A_closed);
+  Mat T = A_closed;
+  Mat U;
+  std::array<double, N> wr{};
+  std::array<double, N> wi{};
+  std::array<double, kLwork> work{};
+  std::array<lapack_logical, N> bwork{};
+  lapack_int sdim = 0;
+  if (LAPACKE_dgees_work(LAPACK_COL_MAJOR, 'V', 'N', nullptr, N, T.data(), N, &sdim, wr.data(),
+                         wi.data(), U.data(), N, work.data(), kLwork, bwork.data()) != 0) {
+    return false;
+  }
+  Mat C;
+  C.noalias() = U.transpose() * R0 * U;
+  C = -C;
+  double scale = 1.0;
+  if (LAPACKE_dtrsyl_work(LAPACK_COL_MAJOR, 'T', 'N', 1, N, N, T.data(), N, T.data(), N,
+                          C.data(), N, &scale) < 0 ||
+      !(scale > 0.0)) {
+    return false;
+  }
+  Mat dP;
+  dP.noalias() = U * (C / scale) * U.transpose();
+  const Mat P_new = P + 0.5 * (dP + dP.transpose());
+  Mat unused;
+  const Mat R1 = Residual<N>(A, G, Q, P_new, unused);
+  if (!P_new.allFinite() || !(R1.norm() < R0.norm())) return false;
+  P = P_new;
+  return true;
 }
 
 }  // namespace
@@ -157,6 +217,11 @@ CareResult<N> SolveCareSchur(const Eigen::Matrix<double, N, N>& A,
   const Mat P_bt = lu.solve(X2t);
   const Mat P_b = 0.5 * (P_bt + P_bt.transpose());
   result.P = rho * (d_inv.asDiagonal() * P_b * d_inv.asDiagonal());
+
+  // 6. Newton refinement on the original data.
+  for (int step = 0; step < options.schur_refinement_steps; ++step) {
+    if (!NewtonRefine<N>(A, G, Q_sym, result.P)) break;
+  }
 
   internal::FinishCare<N>(A, G, Q_sym, options, result);
   return result;

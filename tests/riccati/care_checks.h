@@ -16,6 +16,10 @@ namespace tumbledock::riccati::testing {
 inline constexpr double kOracleRelativeDifference = 1e-8;
 /// Relative residual ‖AᵀP+PA−PGP+Q‖_F/‖Q‖_F: the accuracy requirement.
 inline constexpr double kMaxRelativeResidual = 1e-12;
+/// Normalized residual ‖R(P)‖/(‖Q‖ + 2‖PA‖ + ‖PGP‖) at the rounding level (≈ 2000 ε: sums
+/// of 12-term products of entries spanning 1e-6..1e5); checked where ‖R(P)‖/‖Q‖ ≤ 1e-12 is
+/// out of reach of double precision (worst seen: 1.3e-13).
+inline constexpr double kMaxNormalizedResidual = 5e-13;
 /// P is symmetrised by every method, so it is symmetric to rounding of one addition.
 inline constexpr double kSymmetryTolerance = 1e-14;
 /// Smallest eigenvalue of P ≥ −this·‖P‖: rounding of a symmetric eigensolver (≈ n·ε).
@@ -70,6 +74,7 @@ void ExpectStabilisingSolution(const std::string& what, const Eigen::Matrix<doub
   const double residual = IndependentResidual<N, M>(A, B, Q, R, P);
   EXPECT_LE(residual, max_residual) << "P =\n" << P;
   EXPECT_LE(result.relative_residual, max_residual);
+  EXPECT_LE(result.normalized_residual, kMaxNormalizedResidual);
   EXPECT_LE((P - P.transpose()).norm(), kSymmetryTolerance * P.norm()) << "P =\n" << P;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(P);
   EXPECT_GE(eig.eigenvalues().minCoeff(), -kPsdTolerance * P.norm())

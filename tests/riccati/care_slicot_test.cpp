@@ -20,16 +20,27 @@ using testing::ExpectStabilisingSolution;
 
 /// Random tumbling instances (the issue asks for ≥ 100).
 constexpr int kRandomInstances = 120;
+/// Instances with the project's default weights (R̃ ∈ [120, 200], R_F = 100).
+constexpr int kProjectWeightInstances = 40;
+/// ‖R(P)‖/‖Q‖ of the correctly rounded P is ≈ ε·(2‖A‖‖P‖ + ‖G‖‖P‖²)/‖Q‖; with
+/// ‖P‖ ≈ 1e4–1e5 that is 1e-11–1e-9 (SB02OD's own residual is printed): allow 1e-9.
+constexpr double kProjectWeightRelativeResidual = 1e-9;
 /// Near-equilibrium instances (the issue asks for ≥ 20).
 constexpr int kNearEquilibriumInstances = 24;
 constexpr std::uint64_t kSeed = 20240611;
 /// SB02OD and SB02MD agree with each other on the documented example to rounding.
 constexpr double kExampleTolerance = 1e-12;
 
+/// Largest SB02OD residual seen, for the record (the oracle's own accuracy).
+double g_worst_oracle_residual = 0.0;
+
 Eigen::Matrix<double, 12, 12> SlicotSolution(testing::SlicotCare& slicot, const CareInstance& c) {
   const testing::SlicotResult& oracle = slicot.SolveSb02od(c.A, c.B, c.Q, c.R);
   EXPECT_EQ(oracle.info, 0) << "SB02OD failed";
-  return oracle.X;
+  const Eigen::Matrix<double, 12, 12> X = oracle.X;
+  g_worst_oracle_residual = std::max(
+      g_worst_oracle_residual, testing::IndependentResidual<12, 6>(c.A, c.B, c.Q, c.R, X));
+  return X;
 }
 
 /// Worst values over a family of instances, printed once so the accuracy is on record.
@@ -91,6 +102,7 @@ TEST(CareSlicot, RandomSdreInstances) {
     doubling.Add(r_doubling, P_oracle);
     care.Add(r_care, P_oracle);
   }
+  std::printf("random: SB02OD max residual = %.2e\n", g_worst_oracle_residual);
   schur.Print("random: SolveCareSchur");
   doubling.Print("random: SolveCareDoubling");
   care.Print("random: SolveCare");
@@ -124,9 +136,49 @@ TEST(CareSlicot, NearEquilibriumInstancesWithRepeatedEigenvalues) {
     doubling.Add(r_doubling, P_oracle);
     care.Add(r_care, P_oracle);
   }
+  std::printf("near equilibrium: SB02OD max residual (all so far) = %.2e\n",
+              g_worst_oracle_residual);
   schur.Print("near equilibrium: SolveCareSchur");
   doubling.Print("near equilibrium: SolveCareDoubling");
   care.Print("near equilibrium: SolveCare");
+}
+
+TEST(CareSlicot, ProjectWeightsLargeP) {
+  // R_F = 100 (src/control/sdre_weights.h): ‖P‖ up to ≈ 1e5. Agreement with SB02OD and a
+  // rounding-level normalized residual are asserted; the relative residual is reported.
+  testing::SlicotCare slicot(12, 6);
+  Worst doubling;
+  Worst care;
+  Worst schur;
+  double worst_oracle = 0.0;
+  for (int index = 0; index < kProjectWeightInstances; ++index) {
+    CareInstance c = testing::MakeSdreInstance(kSeed + 1, index, 100.0, 100.0);
+    const double r_torque = 120.0 + 80.0 * index / kProjectWeightInstances;
+    c.R.diagonal().head<3>().setConstant(r_torque);
+    const Eigen::Matrix<double, 12, 12> P_oracle = SlicotSolution(slicot, c);
+    worst_oracle = std::max(
+        worst_oracle, testing::IndependentResidual<12, 6>(c.A, c.B, c.Q, c.R, P_oracle));
+    const std::string tag = " project-weight instance " + std::to_string(index);
+    const CareResult<12> r_schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Schur" + tag, c.A, c.B, c.Q, c.R, r_schur, P_oracle,
+                                     testing::kOracleRelativeDifference,
+                                     kProjectWeightRelativeResidual);
+    const CareResult<12> r_doubling = SolveCareDoubling<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Doubling" + tag, c.A, c.B, c.Q, c.R, r_doubling,
+                                     P_oracle, testing::kOracleRelativeDifference,
+                                     kProjectWeightRelativeResidual);
+    const CareResult<12> r_care = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("SolveCare" + tag, c.A, c.B, c.Q, c.R, r_care, P_oracle,
+                                     testing::kOracleRelativeDifference,
+                                     kProjectWeightRelativeResidual);
+    schur.Add(r_schur, P_oracle);
+    doubling.Add(r_doubling, P_oracle);
+    care.Add(r_care, P_oracle);
+  }
+  std::printf("R_F = 100: SB02OD max relative residual = %.2e\n", worst_oracle);
+  schur.Print("R_F = 100: SolveCareSchur");
+  doubling.Print("R_F = 100: SolveCareDoubling");
+  care.Print("R_F = 100: SolveCare");
 }
 
 TEST(CareSlicot, Sb02mdAgreesWithSb02odOnRandomInstances) {

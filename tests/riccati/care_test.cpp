@@ -334,6 +334,7 @@ TEST(CareFallback, ResidualToleranceIsEnforced) {
   const testing::CareInstance c = testing::MakeSdreInstance(5, 2);
   CareOptions options;
   options.residual_tolerance = 1e-30;
+  options.normalized_residual_tolerance = 0.0;
   EXPECT_EQ((SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R, options).status),
             CareStatus::kResidualTooLarge);
   const CareResult<12> result = SolveCare<12, 6>(c.A, c.B, c.Q, c.R, options);

@@ -12,6 +12,8 @@
 ///       [ 0       0   ]
 ///       [ C_vτ    I/m ]   (C_vτ: wheel-torque → grip-point coupling, optional)
 ///   Q = I₁₂, R = diag(r̃·I₃, r_F·I₃).
+/// Magnitudes follow ../shared/MODEL.md: chaser mass ≈ 50 kg, inertia ≈ 2.2 kg·m², debris
+/// spin up to ≈ 20 deg/s, grip point ≈ 1.4 m from the centre of mass; r̃ ∈ [100, 300].
 /// Random numbers: SplitMix64 and our own uniform mapping, so instances are identical on
 /// every standard library.
 #include <cmath>
@@ -75,17 +77,21 @@ inline Eigen::Vector3d RandomVector3(SplitMix64& rng, double amplitude) {
 inline constexpr double kOrbitRate = 1.1e-3;
 
 /// A tumbling, off-equilibrium SDRE-shaped instance (index selects the random stream).
-inline CareInstance MakeSdreInstance(std::uint64_t seed, int index) {
+/// r_F is drawn from [r_force_min, r_force_max]; the default range keeps ‖P‖ ≲ 2e3 so that
+/// a relative residual ‖R(P)‖/‖Q‖ ≤ 1e-12 is attainable in double precision (it scales
+/// with ε·‖G‖·‖P‖²/‖Q‖; the project's R_F = 100 gives ‖P‖ ≈ 1e4–1e5).
+inline CareInstance MakeSdreInstance(std::uint64_t seed, int index, double r_force_min = 0.2,
+                                     double r_force_max = 2.0) {
   SplitMix64 rng(seed * 0x100000001B3ull + static_cast<std::uint64_t>(index));
   CareInstance c;
-  const Eigen::Vector3d inertia(rng.Uniform(20.0, 200.0), rng.Uniform(20.0, 200.0),
-                                rng.Uniform(20.0, 200.0));  // [kg m²]
+  const Eigen::Vector3d inertia(rng.Uniform(1.5, 3.5), rng.Uniform(1.5, 3.5),
+                                rng.Uniform(1.5, 3.5));  // [kg m²]
   const Eigen::Matrix3d J = inertia.asDiagonal();
   const Eigen::Matrix3d J_inv = inertia.cwiseInverse().asDiagonal();
-  const double mass = rng.Uniform(50.0, 500.0);  // [kg]
+  const double mass = rng.Uniform(40.0, 70.0);  // [kg]
   const Eigen::Vector3d q_v = RandomVector3(rng, 0.5);
   const double q4 = std::sqrt(std::max(0.0, 1.0 - q_v.squaredNorm()));
-  const Eigen::Vector3d w = RandomVector3(rng, 0.1);  // [rad/s]
+  const Eigen::Vector3d w = RandomVector3(rng, 0.4);  // [rad/s]
   const double n2 = kOrbitRate * kOrbitRate;
 
   c.A.block<3, 3>(0, 0) = RandomMatrix3(rng, 0.02);
@@ -105,11 +111,12 @@ inline CareInstance MakeSdreInstance(std::uint64_t seed, int index) {
   c.A.block<3, 3>(9, 3) = RandomMatrix3(rng, 0.05);
 
   c.B.block<3, 3>(3, 0) = -J_inv;
-  c.B.block<3, 3>(9, 0) = RandomMatrix3(rng, 0.5) * J_inv;
+  const Eigen::Vector3d grip_point = RandomVector3(rng, 1.0);  // [m] from the centre of mass
+  c.B.block<3, 3>(9, 0) = -Skew(grip_point) * J_inv + RandomMatrix3(rng, 0.05) * J_inv;
   c.B.block<3, 3>(9, 3) = Eigen::Matrix3d::Identity() / mass;
 
   const double r_torque = rng.Uniform(100.0, 300.0);
-  const double r_force = rng.Uniform(1.0, 10.0);
+  const double r_force = rng.Uniform(r_force_min, r_force_max);
   c.R.diagonal() << r_torque, r_torque, r_torque, r_force, r_force, r_force;
   return c;
 }
@@ -123,8 +130,8 @@ inline CareInstance MakeNearEquilibriumInstance(std::uint64_t seed, int index,
                                                 bool orbital_terms) {
   SplitMix64 rng(seed * 0x100000001B3ull + static_cast<std::uint64_t>(index) + 7777);
   CareInstance c;
-  const double inertia = rng.Uniform(20.0, 200.0);
-  const double mass = rng.Uniform(50.0, 500.0);
+  const double inertia = rng.Uniform(1.5, 3.5);  // [kg m²], isotropic
+  const double mass = rng.Uniform(40.0, 70.0);    // [kg]
   const double n2 = kOrbitRate * kOrbitRate;
   c.A.block<3, 3>(0, 3) = 0.5 * Eigen::Matrix3d::Identity();
   c.A.block<3, 3>(6, 9) = Eigen::Matrix3d::Identity();
@@ -141,9 +148,9 @@ inline CareInstance MakeNearEquilibriumInstance(std::uint64_t seed, int index,
   }
   c.B.block<3, 3>(3, 0) = -Eigen::Matrix3d::Identity() / inertia;
   c.B.block<3, 3>(9, 3) = Eigen::Matrix3d::Identity() / mass;
-  if (coupled) c.B.block<3, 3>(9, 0) = RandomMatrix3(rng, 0.5) / inertia;
+  if (coupled) c.B.block<3, 3>(9, 0) = -Skew(RandomVector3(rng, 1.0)) / inertia;
   const double r_torque = rng.Uniform(100.0, 300.0);
-  const double r_force = rng.Uniform(1.0, 10.0);
+  const double r_force = rng.Uniform(0.2, 2.0);
   c.R.diagonal() << r_torque, r_torque, r_torque, r_force, r_force, r_force;
   return c;
 }
