@@ -4,6 +4,7 @@
 #include <boost/math/distributions/beta.hpp>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace tumbledock::analysis {
 namespace {
@@ -76,7 +77,13 @@ json Summarise(const std::vector<CaseRecord>& records, long planned) {
     if (r.saturated) ++saturated;
     if (r.has_metrics) {
       peaks.push_back(r.peak_wheel_momentum);
-      if (worst == nullptr || r.peak_wheel_momentum > worst->peak_wheel_momentum) worst = &r;
+      // Worst: the largest peak; among equal peaks (saturated cases all sit at H_max) an
+      // infeasible case before a feasible one, a missed capture before a capture; then the
+      // lowest index.
+      auto key = [](const CaseRecord& c) {
+        return std::make_tuple(c.peak_wheel_momentum, !c.Feasible(), !c.captured);
+      };
+      if (worst == nullptr || key(r) > key(*worst)) worst = &r;
     }
   }
   const long n = static_cast<long>(records.size());

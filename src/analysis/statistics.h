@@ -7,7 +7,8 @@
 ///    0 when x = 0, 1 when x = n);
 ///  - quantiles of the peak wheel momentum (linear interpolation between order statistics,
 ///    Hyndman–Fan type 7) over the cases that produced metrics;
-///  - the worst case (largest peak wheel momentum; the lowest index among ties);
+///  - the worst case (largest peak wheel momentum; among equal peaks an infeasible case, then a
+///    missed capture, then the lowest index);
 ///  - per varied parameter component, Pearson's correlation of the peak momentum with it
 ///    (null when either has zero variance).
 #include <nlohmann/json.hpp>
