@@ -108,7 +108,12 @@ json ParseJsonStrict(const std::string& text, const std::string& file) {
                           ": " + detail +
                           " (NaN, Infinity, comments and trailing commas are not JSON)");
   } catch (const json::out_of_range& error) {
-    throw ConfigError(file, "", std::string("a number is out of range: ") + error.what());
+    // The parser stops inside the offending value: the frames still say where it is.
+    const std::string what = error.what();
+    const std::size_t quote = what.find('\'');
+    const std::string literal = quote == std::string::npos ? what : what.substr(quote);
+    throw ConfigError(file, PointerOf(frames, frames.size()),
+                      "number " + literal + " is out of the range of a double (about ±1.8e308)");
   }
   if (!duplicates.empty()) throw ConfigError(duplicates);
   return document;
