@@ -138,8 +138,8 @@ void BM_ClosedLoopMaxRealPart(benchmark::State& state) {
   const bool lapack = state.range(0) != 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(
-        lapack ? tumbledock::riccati::internal::MaxRealEigenvalue<12>(closed[i])
-               : tumbledock::riccati::internal::MaxRealEigenvalueEigen<12>(closed[i]));
+        lapack ? tumbledock::riccati::internal::MaxRealEigenvalueLapack<12>(closed[i])
+               : tumbledock::riccati::internal::MaxRealEigenvalue<12>(closed[i]));
     i = (i + 1) % closed.size();
   }
 }

@@ -28,7 +28,7 @@
 ///  * Block split: exactly block-diagonal (A, B, Q, R) with leading blocks n/2 × m/2 are
 ///    solved as two independent CAREs (recursively), P = diag(P1, P2).
 /// Diagnostics for every solve: relative residual (see CareOptions::residual_tolerance) and
-/// max Re λ(A − G·P) of the returned P (LAPACK dgehrd + dhseqr on the n×n closed loop,
+/// max Re λ(A − G·P) of the returned P (Eigen's real Schur form of the n×n closed loop,
 /// eigenvalues only).
 /// Thread safety: all functions are reentrant (no static state).
 #include <Eigen/Dense>

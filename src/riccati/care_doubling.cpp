@@ -174,8 +174,9 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
     return result;
   }
 
-  // Doubling. The increments of G and H are symmetric: only their lower triangles are
-  // formed (Eigen's triangular product), then mirrored, so G_k and H_k stay exactly symmetric.
+  // Doubling. The increments of G and H are symmetric in exact arithmetic; their symmetric
+  // parts are added, so G_k and H_k stay exactly symmetric. (Forming only a triangle with
+  // Eigen's triangular product was measured slower for fixed 12×12.)
   const double divergence_norm = kDivergenceNorm * (1.0 + Q_sym.norm());
   bool converged = false;
   double previous_change = std::numeric_limits<double>::infinity();
@@ -189,16 +190,16 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
     HY1.noalias() = Hk * Y1;
     Mat EY2;
     EY2.noalias() = E * Y2;
-    Mat dH_lower = Mat::Zero();
-    dH_lower.template triangularView<Eigen::Lower>() = E.transpose() * HY1;
-    Mat dG_lower = Mat::Zero();
-    dG_lower.template triangularView<Eigen::Lower>() = EY2 * E.transpose();
+    Mat dH_full;
+    dH_full.noalias() = E.transpose() * HY1;
+    Mat dG_full;
+    dG_full.noalias() = EY2 * E.transpose();
     Mat E_next;
     E_next.noalias() = E * Y1;
     E = E_next;
-    const Mat dH = dH_lower.template selfadjointView<Eigen::Lower>();
+    const Mat dH = 0.5 * (dH_full + dH_full.transpose());
     Hk += dH;
-    Gk += Mat(dG_lower.template selfadjointView<Eigen::Lower>());
+    Gk += 0.5 * (dG_full + dG_full.transpose());
     result.iterations = k;
     const double h_norm = Hk.norm();
     const double change = dH.norm() / h_norm;

@@ -59,9 +59,10 @@ const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, 
 }
 
 /// max Re λ(X) by Eigen's real Schur form without Schur vectors; a 2×2 diagonal block holds
-/// a complex pair whose real part is half its trace. (Kept for comparison and as fallback.)
+/// a complex pair whose real part is half its trace. For n = 12 ≈ 13 µs here, faster than
+/// LAPACK dgehrd + dhseqr (≈ 20 µs, MaxRealEigenvalueLapack, kept for comparison).
 template <int N>
-double MaxRealEigenvalueEigen(const MatN<N>& X) {
+double MaxRealEigenvalue(const MatN<N>& X) {
   if constexpr (N == 1) {
     return X(0, 0);
   } else {
@@ -84,10 +85,10 @@ double MaxRealEigenvalueEigen(const MatN<N>& X) {
 }
 
 /// max Re λ(X): LAPACK dgehrd (Hessenberg form) + dhseqr (JOB='E', COMPZ='N': eigenvalues
-/// only, small-matrix double-shift QR dlahqr), workspaces on the stack. About 2–3× cheaper
-/// than Eigen's RealSchur for n = 12 (bench/riccati_bench.cpp).
+/// only, small-matrix double-shift QR dlahqr), workspaces on the stack. Slower than Eigen's
+/// for n = 12 here (bench/riccati_bench.cpp); not used by the solvers.
 template <int N>
-double MaxRealEigenvalue(const MatN<N>& X) {
+double MaxRealEigenvalueLapack(const MatN<N>& X) {
   if constexpr (N == 1) {
     return X(0, 0);
   } else {
@@ -104,7 +105,7 @@ double MaxRealEigenvalue(const MatN<N>& X) {
       info = LAPACKE_dhseqr_work(LAPACK_COL_MAJOR, 'E', 'N', N, 1, N, h.data(), N, wr.data(),
                                  wi.data(), &z_unused, 1, work.data(), kLwork);
     }
-    if (info != 0) return MaxRealEigenvalueEigen<N>(X);
+    if (info != 0) return MaxRealEigenvalue<N>(X);
     double max_real = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < N; ++i) max_real = std::max(max_real, wr[static_cast<std::size_t>(i)]);
     return max_real;
