@@ -33,11 +33,19 @@ struct Figure {
 
 std::string Column(const std::string& name) { return "column(\"" + name + "\")"; }
 
+// "(expr)". Built by append: GCC 12 reports a false -Wrestrict on "(" + std::string&&.
+std::string Parenthesised(const std::string& expression) {
+  std::string out = "(";
+  out += expression;
+  out += ')';
+  return out;
+}
+
 std::vector<Series> Xyz(const std::string& stem, const std::string& label,
                         const std::string& scale = "") {
   std::vector<Series> s;
   for (const char* axis : {"x", "y", "z"}) {
-    s.push_back({"(" + Column(stem + "_" + axis) + scale + ")", label + "_" + axis});
+    s.push_back({Parenthesised(Column(stem + "_" + axis) + scale), label + "_" + axis});
   }
   return s;
 }
@@ -64,8 +72,8 @@ std::vector<std::string> PlotSimulation(const std::string& directory, const std:
   const std::string deg = "*180/pi";
   std::vector<Figure> figures = {
       {"quaternion.png", "Relative attitude q_{CD} (vector part) (cf. paper Fig. 3)", "q_{CD} [-]",
-       {{"(" + Column("q_CD_1") + ")", "q_1"}, {"(" + Column("q_CD_2") + ")", "q_2"},
-        {"(" + Column("q_CD_3") + ")", "q_3"}}, ""},
+       {{Parenthesised(Column("q_CD_1")), "q_1"}, {Parenthesised(Column("q_CD_2")), "q_2"},
+        {Parenthesised(Column("q_CD_3")), "q_3"}}, ""},
       {"relative_rate.png", "Relative angular velocity w_{CD} in D (cf. paper Fig. 4)",
        "w_{CD} [deg/s]", Xyz("w_CD_D", "w", deg), ""},
       {"wheel_momentum.png", "Reaction-wheel momentum h_w in C (cf. paper Fig. 5)",
@@ -80,7 +88,7 @@ std::vector<std::string> PlotSimulation(const std::string& directory, const std:
   };
   // |h_w| beside its components, and the envelope when there is one.
   figures[2].series.push_back(
-      {"(sqrt(" + Column("h_w_C_x") + "**2+" + Column("h_w_C_y") + "**2+" + Column("h_w_C_z") +
+      {std::string("(sqrt(") + Column("h_w_C_x") + "**2+" + Column("h_w_C_y") + "**2+" + Column("h_w_C_z") +
            "**2))",
        "|h_w|"});
   if (wheel_momentum_limit) {
