@@ -24,15 +24,15 @@ json NominalStudy() {
   })");
 }
 
-struct Run {
+struct RunOutput {
   sim::RunMetrics metrics;
   std::vector<sim::TrajectorySample> samples;
 };
 
-Run Simulate(const json& document) {
+RunOutput Simulate(const json& document) {
   const study::Study s = study::LoadStudyFromJson(document, "test");
   const dynamics::Plant plant(s.simulation.plant);
-  Run run;
+  RunOutput run;
   run.metrics = sim::Simulate(plant, study::InitialPlantState(s.simulation, plant),
                               study::MakeControlLaw(s.simulation, plant), s.simulation.settings,
                               [&run](const sim::TrajectorySample& x) { run.samples.push_back(x); });
@@ -40,7 +40,7 @@ Run Simulate(const json& document) {
 }
 
 TEST(ClosedLoop, FullControllerCapturesTheNominalCase) {
-  const Run run = Simulate(NominalStudy());
+  const RunOutput run = Simulate(NominalStudy());
   EXPECT_EQ(run.metrics.status, sim::RunStatus::kOk) << run.metrics.message;
   EXPECT_TRUE(run.metrics.captured);
   EXPECT_LT(run.metrics.capture_time, 600.0);
@@ -54,7 +54,7 @@ TEST(ClosedLoop, FullControllerCapturesTheNominalCase) {
 TEST(ClosedLoop, PureFeedbackLeavesAStandingOffset) {
   json study = NominalStudy();
   study["control"]["sdre"]["feedforward"] = false;
-  const Run run = Simulate(study);
+  const RunOutput run = Simulate(study);
   EXPECT_FALSE(run.metrics.captured);
   // Holding the grip point takes ≈ 6.5 N; without feedforward only an error can produce it,
   // so the grip points stay apart by far more than the 1 cm capture tolerance.
@@ -75,7 +75,7 @@ TEST(ClosedLoop, WheelMomentumFollowsTheSteadyTrackingLaw) {
   study["chaser"]["misalignment"]["magnitude_mm"] = 0;
   study["simulation"]["stop_at_capture"] = false;
   study["simulation"]["duration_s"] = 450;
-  const Run run = Simulate(study);
+  const RunOutput run = Simulate(study);
   ASSERT_TRUE(run.metrics.captured) << run.metrics.message;
   const Matrix3d I_C = 2.2 * Matrix3d::Identity();
   const dynamics::PlantState& s0 = run.samples.front().state;
@@ -100,7 +100,7 @@ TEST(ClosedLoop, SaturatedWheelNeverExceedsItsEnvelope) {
   json study = NominalStudy();
   study["actuators"]["wheel_momentum_max_Nms"] = 0.5;
   study["simulation"]["duration_s"] = 200;
-  const Run run = Simulate(study);
+  const RunOutput run = Simulate(study);
   EXPECT_TRUE(run.metrics.saturated);
   EXPECT_GT(run.metrics.saturation_time, 0.0);
   // The radial projection onto the ball is exact up to the rounding of one normalisation.
