@@ -3,6 +3,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
-for study in uncontrolled-drift paper-nominal paper-cylinder-nominal; do
+for study in uncontrolled-drift paper-nominal paper-cylinder-nominal \
+             paper-spherical-montecarlo paper-cylinder-montecarlo paper-inertia-ratio-sweep; do
   "$root/build/tumbledock" run "$root/studies/$study.json" --out "$root/reports/$study" --quiet
 done
