@@ -75,6 +75,7 @@ set xlabel 'x_O [m]'
 set ylabel 'y_O [m]'
 set zlabel 'z_O [m]' rotate parallel
 set view 60, 30
+set xyplane relative 0
 splot 'trajectory.csv' using (column("r_CD_O_x")):(column("r_CD_O_y")):(column("r_CD_O_z")) with lines lw 2 title 'centre of mass r_{CD}', \
       '' using (column("r_pts_O_x")):(column("r_pts_O_y")):(column("r_pts_O_z")) with lines lw 2 title 'docking points r_{pts}'
 set output

@@ -119,7 +119,7 @@ std::vector<std::string> PlotSimulation(const std::string& directory, const std:
   gp << "\nset output 'trajectory_3d.png'\nset title \"" << title
      << ": chaser relative to debris in O (cf. paper Fig. 2)\" noenhanced\n"
      << "set xlabel 'x_O [m]'\nset ylabel 'y_O [m]'\nset zlabel 'z_O [m]' rotate parallel\n"
-     << "set view 60, 30\nsplot 'trajectory.csv' using (" << Column("r_CD_O_x") << "):("
+     << "set view 60, 30\nset xyplane relative 0\nsplot 'trajectory.csv' using (" << Column("r_CD_O_x") << "):("
      << Column("r_CD_O_y") << "):(" << Column("r_CD_O_z")
      << ") with lines lw 2 title 'centre of mass r_{CD}', \\\n"
      << "      '' using (" << Column("r_pts_O_x") << "):(" << Column("r_pts_O_y") << "):("
