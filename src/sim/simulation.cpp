@@ -62,11 +62,9 @@ const char* ToString(RunStatus status) {
 }
 
 void RelativeAttitude(const PlantState& state, Vector4d* q_CD, Vector3d* w_CD_D) {
-  Vector4d q = math::QuaternionMultiply(state.q_CI, math::QuaternionInverse(state.q_DI));
-  if (q(3) < 0.0) q = -q;
-  *q_CD = q;
-  const Matrix3d R_DC = math::RotationFromQuaternion(q).transpose();
-  *w_CD_D = R_DC * state.w_CI_C - state.w_DI_D;
+  const Vector4d q = dynamics::RelativeAttitude_CD(state);
+  *q_CD = q(3) < 0.0 ? Vector4d(-q) : q;  // q and −q are one attitude: report q4 ≥ 0
+  *w_CD_D = dynamics::RelativeRate_CD_D(state);
 }
 
 RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
