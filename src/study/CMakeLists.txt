@@ -10,3 +10,6 @@ tumbledock_add_library(study
   DEPS tumbledock::analysis tumbledock::sim nlohmann_json::nlohmann_json
   PRIVATE_DEPS valijson)
 target_include_directories(tumbledock_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# GCC 12 reports a false -Wrestrict inside valijson's json_pointer.hpp (std::string::replace after
+# inlining); it is third-party code, so the suppression is confined to the one file including it.
+set_source_files_properties(schema_validation.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
