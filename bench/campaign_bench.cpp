@@ -1,6 +1,7 @@
-// A reduced spherical Monte Carlo (16 cases, 300 s each, H_max = 1 N·m·s) on 1 and on 2 threads in
+// A reduced spherical Monte Carlo (64 cases, 300 s each, H_max = 1 N·m·s) on 1 and on 2 threads in
 // the same run: the 2-thread speed-up of the campaign engine. The engine keeps only records (no
 // trajectories), so memory is flat in N. Outputs go to a temporary folder.
+// 64 cases, not fewer: with 16 the last long case leaves one thread idle and hides the speed-up.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -19,7 +20,7 @@ void BM_SphericalMonteCarlo(benchmark::State& state) {
     "schema_version": 1, "kind": "montecarlo", "name": "bench-mc", "seed": 5,
     "actuators": {"wheel_momentum_max_Nms": 1.0},
     "simulation": {"duration_s": 300},
-    "campaign": {"cases": 16, "sampling": "lhs", "parameters": {
+    "campaign": {"cases": 64, "sampling": "lhs", "parameters": {
       "debris_spin_deg_s": {"distribution": "uniform", "min": 0, "max": 23.9},
       "debris_spin_direction": {"distribution": "sphere"},
       "misalignment_mm": {"distribution": "uniform", "min": 0, "max": 15},
