@@ -1,0 +1,97 @@
+#pragma once
+/// A thin NLopt wrapper: maximise (or minimise) f(x) over a box lower ≤ x ≤ upper.
+///
+/// Phases: a global algorithm over the whole box (by name: DIRECT, DIRECT_L, CRS2, MLSL, ISRES,
+/// ESCH), then a local polish (BOBYQA, COBYLA, NELDERMEAD, SBPLX or none) from the best
+/// `local_starts` distinct points found so far (plus any warm starts). NLopt's global algorithms
+/// are sequential, so the polish starts run in parallel (OpenMP), each its own nlopt::opt, and
+/// are combined in start order: the result does not depend on the thread count. The optional
+/// random-sampling comparison (same budget, Philox points keyed by (seed, index)) also runs in
+/// parallel and in index order.
+///
+/// Guards (LIBRARIES.md): NLopt never sees NaN/inf — a non-finite value is replaced by
+/// `failure_value` (documented by the caller) and the evaluation is marked failed; an exception
+/// thrown by the objective stops the search (nlopt::forced_stop) and is rethrown to the caller
+/// with its own message. Stochastic algorithms are seeded with nlopt::srand(seed).
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "study/search_spec.h"
+
+namespace tumbledock::search {
+
+using study::OptimiserSettings;
+
+/// What one objective evaluation returns. `value` is what is optimised; `detail` is copied into
+/// the evaluation's history record (status, metrics, parameters: anything the caller wants).
+struct ObjectiveValue {
+  double value = 0.0;
+  bool failed = false;         ///< a numerical failure (value is then a documented stand-in)
+  nlohmann::json detail = nlohmann::json::object();
+  bool stop = false;           ///< ask the search to stop (e.g. "a saturating case was found")
+};
+/// Evaluated concurrently from several threads in the parallel phases: no shared mutable state.
+using Objective = std::function<ObjectiveValue(const std::vector<double>& x)>;
+
+enum class Phase { kWarmStart, kGlobal, kLocal, kRandom };
+const char* ToString(Phase phase);
+
+struct Evaluation {
+  long index = 0;              ///< position in the history (phase order, then start/sample order)
+  Phase phase = Phase::kGlobal;
+  int start = 0;               ///< local polish start (0 otherwise)
+  std::vector<double> x;
+  double value = 0.0;          ///< as NLopt saw it (finite)
+  bool failed = false;
+  nlohmann::json detail;
+  nlohmann::json ToJson() const;
+};
+/// Called for every evaluation as it finishes (under a lock, in completion order).
+using EvaluationObserver = std::function<void(const Evaluation&)>;
+
+struct Box {
+  std::vector<double> lower, upper;  ///< same size, lower ≤ upper
+};
+
+struct OptimiseOptions {
+  OptimiserSettings settings;
+  bool maximise = true;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  /// Substituted for a non-finite objective value (and recorded as failed).
+  double failure_value = 0.0;
+  std::vector<std::vector<double>> warm_starts;  ///< evaluated first; also polish candidates
+  std::vector<double> initial_x;  ///< x0 for the global phase (default: the box centre)
+};
+
+struct OptimiseResult {
+  std::vector<double> x;         ///< best point of all phases (random comparison excluded)
+  double value = 0.0;
+  long evaluations = 0;          ///< search evaluations (warm + global + local)
+  std::string stop_reason;       ///< human-readable, per phase
+  std::vector<Evaluation> history;  ///< search phases, in index order
+  /// Random sampling with the search's budget (empty when disabled).
+  std::vector<Evaluation> random;
+  std::vector<double> random_best_x;
+  double random_best_value = 0.0;
+  double wall_time = 0.0;        ///< [s]
+  long failed = 0;               ///< evaluations marked failed
+};
+
+/// Runs the phases of `options.settings`. Throws std::invalid_argument for an unknown algorithm
+/// or a bad box; rethrows an exception raised by the objective.
+OptimiseResult Optimise(const Objective& objective, const Box& box, const OptimiseOptions& options,
+                        const EvaluationObserver& observer = {});
+
+/// The algorithm names Optimise accepts (global, local).
+const std::vector<std::string>& GlobalAlgorithmNames();
+const std::vector<std::string>& LocalAlgorithmNames();
+
+/// The best-so-far curve of a history (value after each evaluation, in index order).
+std::vector<double> BestSoFar(const std::vector<Evaluation>& history, bool maximise);
+
+}  // namespace tumbledock::search
