@@ -1,0 +1,5 @@
+# boundary: saturation boundaries — a safeguarded root finder along the spin magnitude and
+# Ceres surface fits of ω_crit (issue 6). No spacecraft words: study/ gives the meaning.
+tumbledock_add_library(boundary
+  SOURCES root_finder.cpp surface_fit.cpp parallel_points.cpp
+  DEPS tumbledock::core Eigen3::Eigen Ceres::ceres OpenMP::OpenMP_CXX)
