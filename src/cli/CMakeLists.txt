@@ -1,5 +1,5 @@
 tumbledock_add_library(cli
-  SOURCES run_command.cpp
+  SOURCES run_command.cpp report_command.cpp
   DEPS tumbledock::report tumbledock::study)
 target_compile_definitions(tumbledock_cli PRIVATE TUMBLEDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -39,4 +39,11 @@ int Rerun(const RerunOptions& options);
 /// Loads and checks a study without running it; prints its resolved form with --print.
 int Validate(const std::string& study_path, bool print_resolved);
 
+/// Regenerates DIR/report.html from DIR/report.json (src/report/html_report.h); exit 2 when the
+/// folder has no report.json or an invalid one.
+int Report(const std::string& directory, bool quiet);
+
+/// Writes DIR/report.html from the report.json a run just wrote (every run does).
+void WriteHumanReport(const std::string& dir, bool quiet);
+
 }  // namespace tumbledock::cli

@@ -42,6 +42,13 @@ int main(int argc, char** argv) {
   validate_cmd->add_option("study", validate_path, "Study file")->required();
   validate_cmd->add_flag("--print", print_resolved, "Print the study with every default filled in");
 
+  std::string report_dir;
+  bool report_quiet = false;
+  CLI::App* report_cmd = app.add_subcommand(
+      "report", "Regenerate DIR/report.html from DIR/report.json without re-running");
+  report_cmd->add_option("dir", report_dir, "A run's output folder (holds report.json)")->required();
+  report_cmd->add_flag("--quiet", report_quiet, "No progress output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,6 +61,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return cli::Run(run);
     if (*rerun_cmd) return cli::Rerun(rerun);
     if (*validate_cmd) return cli::Validate(validate_path, print_resolved);
+    if (*report_cmd) return cli::Report(report_dir, report_quiet);
   } catch (const ConfigError& e) {
     std::cerr << "error: invalid input\n" << e.what() << "\n";
     return cli::kExitInvalidInput;

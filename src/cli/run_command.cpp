@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "report/campaign_output.h"
 #include "report/gnuplot.h"
+#include "report/html_report.h"
 #include "report/report_writer.h"
 #include "report/simulation_output.h"
 #include "study/study.h"
@@ -87,6 +88,16 @@ int RunSimulation(const study::Study& s, const std::string& dir, const RunOption
   }
   return kExitSuccess;
 }
+
+}  // namespace
+
+/// report.html beside a freshly written report.json (report/html_report.h).
+void WriteHumanReport(const std::string& dir, bool quiet) {
+  report::WriteHtmlReport(dir);
+  if (!quiet) std::cerr << "wrote " << (fs::path(dir) / report::kHtmlReportFile).string() << "\n";
+}
+
+namespace {
 
 int ThreadCount(int requested) {
   if (requested > 0) return requested;
@@ -221,6 +232,7 @@ int Rerun(const RerunOptions& options) {
                                      : "no stored record to compare with")
               << "\n";
   }
+  WriteHumanReport(dir, options.quiet);
   if (stored.is_object() && stored_line != record.line) return kExitFailure;
   return code;
 }
@@ -238,14 +250,18 @@ int Run(const RunOptions& options) {
   if (options.resume && !s.IsCampaign()) {
     throw ConfigError(path, "/kind", "--resume applies to montecarlo and sweep studies only");
   }
+  int code = kExitFailure;
   switch (s.kind) {
     case study::StudyKind::kSimulation:
-      return RunSimulation(s, dir, options, provenance);
+      code = RunSimulation(s, dir, options, provenance);
+      break;
     case study::StudyKind::kMonteCarlo:
     case study::StudyKind::kSweep:
-      return RunCampaignStudy(s, dir, options, provenance);
+      code = RunCampaignStudy(s, dir, options, provenance);
+      break;
   }
-  return kExitFailure;
+  if (code == kExitSuccess) WriteHumanReport(dir, options.quiet);
+  return code;
 }
 
 int Validate(const std::string& study_path, bool print_resolved) {

@@ -7,5 +7,6 @@ configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report/buil
 
 tumbledock_add_library(report
   SOURCES provenance.cpp report_writer.cpp simulation_output.cpp campaign_output.cpp gnuplot.cpp
+    html_report.cpp
   DEPS tumbledock::study tumbledock::analysis tumbledock::sim nlohmann_json::nlohmann_json)
 target_include_directories(tumbledock_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
