@@ -35,6 +35,7 @@ add_subdirectory(src/sim)
 add_subdirectory(src/analysis)
 add_subdirectory(src/boundary)
 add_subdirectory(src/study)
+add_subdirectory(src/search)
 add_subdirectory(src/report)
 add_subdirectory(src/cli)
 

@@ -65,6 +65,9 @@ struct OptimiseOptions {
   /// Substituted for a non-finite objective value (and recorded as failed).
   double failure_value = 0.0;
   std::vector<std::vector<double>> warm_starts;  ///< evaluated first; also polish candidates
+  /// Points evaluated before this call (not re-run): in the history as warm starts and polish
+  /// candidates. With settings.max_evaluations = 0 the global phase is skipped (polish only).
+  std::vector<Evaluation> prior;
   std::vector<double> initial_x;  ///< x0 for the global phase (default: the box centre)
 };
 

@@ -57,6 +57,7 @@ const char* ToString(RunStatus status) {
     case RunStatus::kNotCaptured: return "not_captured";
     case RunStatus::kRiccatiFailure: return "riccati_failure";
     case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kStoppedAboveWheelMomentum: return "stopped_above_wheel_momentum";
   }
   return "unknown";
 }
@@ -83,10 +84,26 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
   long within_since = -1;  // control step at which the tolerances started to hold
   ActuatorCommand applied;
 
+  // The envelope's measure of h_w (the quantity a threshold or early stop is compared with).
+  const bool box = limits.envelope == dynamics::WheelEnvelope::kBox;
+  auto envelope_measure = [box](const Vector3d& h_w) {
+    return box ? h_w.cwiseAbs().maxCoeff() : h_w.norm();
+  };
+  bool stopped_above = false;
+  double stop_time = 0.0;
   auto update_momentum = [&](const Vector3d& h_w, double t) {
     m.peak_wheel_momentum = std::max(m.peak_wheel_momentum, h_w.norm());
     m.peak_wheel_momentum_axes = m.peak_wheel_momentum_axes.cwiseMax(h_w.cwiseAbs());
-    (void)t;
+    const double measure = envelope_measure(h_w);
+    if (settings.wheel_momentum_threshold && !m.threshold_exceeded &&
+        measure > *settings.wheel_momentum_threshold) {
+      m.threshold_exceeded = true;
+      m.threshold_time = t;
+    }
+    if (settings.stop_above_wheel_momentum && measure > *settings.stop_above_wheel_momentum) {
+      if (!stopped_above) stop_time = t;
+      stopped_above = true;
+    }
   };
 
   for (long k = 0;; ++k) {
@@ -154,11 +171,21 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
         x.segment<3>(14) = h_w;
       }
       update_momentum(h_w, ts + h);
+      if (stopped_above) break;
+    }
+    if (stopped_above) {
+      const PlantState end = PlantState::Unpack(x);
+      m.status = RunStatus::kStoppedAboveWheelMomentum;
+      m.message = "wheel momentum exceeded " + std::to_string(*settings.stop_above_wheel_momentum) +
+                  " N·m·s (early stop)";
+      m.end_time = stop_time;
+      m.final_wheel_momentum_C = end.h_w_C;
+      break;
     }
   }
 
   m.peak_wheel_momentum_per_wheel = m.peak_wheel_momentum_axes.maxCoeff();
-  if (m.status != RunStatus::kDiverged) {
+  if (m.status != RunStatus::kDiverged && m.status != RunStatus::kStoppedAboveWheelMomentum) {
     if (m.riccati_failures > 0 && !m.captured) {
       m.status = RunStatus::kRiccatiFailure;
       m.message = std::to_string(m.riccati_failures) + " control steps without a stabilising "

@@ -35,9 +35,16 @@ struct SimulationSettings {
   CaptureTolerances capture;
   /// A run whose grip distance exceeds this has diverged [m].
   double divergence_distance = 1.0e5;
+  /// Early stop: the run ends (status kStoppedAboveWheelMomentum) at the first integration step
+  /// whose wheel momentum exceeds this [N·m·s] — a search that only needs "does it saturate?"
+  /// cuts saturating runs short. Measured like the envelope: |h_w| (ball), max_i |h_w,i| (box).
+  std::optional<double> stop_above_wheel_momentum;
+  /// Records the first time the wheel momentum (same measure) exceeds this [N·m·s]: with the
+  /// envelope lifted and this set to H_max, it is the saturation time of the limited run.
+  std::optional<double> wheel_momentum_threshold;
 };
 
-enum class RunStatus { kOk, kNotCaptured, kRiccatiFailure, kDiverged };
+enum class RunStatus { kOk, kNotCaptured, kRiccatiFailure, kDiverged, kStoppedAboveWheelMomentum };
 const char* ToString(RunStatus status);
 
 /// A control law: the command for the plant state at t_k (before actuator limits).
@@ -67,6 +74,8 @@ struct RunMetrics {
   Vector3d peak_wheel_momentum_axes = Vector3d::Zero();  ///< max |h_w,i| per wheel [N·m·s]
   bool saturated = false;
   double saturation_time = 0.0;     ///< first time on the envelope [s]
+  bool threshold_exceeded = false;  ///< settings.wheel_momentum_threshold was exceeded
+  double threshold_time = 0.0;      ///< the first step end above it [s]
   double delta_v = 0.0;             ///< ∫|F|/m dt [m/s]
   double peak_wheel_torque = 0.0;   ///< max_i |τ_w,i| applied [N·m]
   double peak_thrust = 0.0;         ///< max_i |F_C,i| applied [N]

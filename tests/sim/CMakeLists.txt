@@ -1,1 +1,2 @@
 tumbledock_add_test(sim_closed_loop_test SOURCES closed_loop_test.cpp DEPS tumbledock::study)
+tumbledock_add_test(sim_wheel_momentum_events_test SOURCES wheel_momentum_events_test.cpp DEPS tumbledock::study)

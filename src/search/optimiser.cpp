@@ -1,0 +1,379 @@
+#include "search/optimiser.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <nlopt.hpp>
+#include <stdexcept>
+
+#include "analysis/sampling.h"
+
+namespace tumbledock::search {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Philox stream of the random comparison (a word no other sampler of the project uses).
+constexpr std::uint32_t kRandomStream = 0x5EA4C0u;
+/// Two polish starts closer than this (in box-normalised coordinates, Euclidean) are one start.
+constexpr double kDistinctStart = 0.05;
+/// First trust-region radius of a polish as a fraction of each box side: a polish refines the
+/// global phase's basin, it does not search the box again.
+constexpr double kPolishStep = 0.05;
+
+nlopt::algorithm GlobalAlgorithm(const std::string& name) {
+  if (name == "DIRECT") return nlopt::GN_DIRECT;
+  if (name == "DIRECT_L") return nlopt::GN_DIRECT_L;
+  if (name == "CRS2") return nlopt::GN_CRS2_LM;
+  if (name == "MLSL") return nlopt::G_MLSL_LDS;
+  if (name == "ISRES") return nlopt::GN_ISRES;
+  if (name == "ESCH") return nlopt::GN_ESCH;
+  throw std::invalid_argument("unknown global algorithm \"" + name + "\"");
+}
+
+nlopt::algorithm LocalAlgorithm(const std::string& name, unsigned n) {
+  if (name == "BOBYQA") return n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA;  // BOBYQA needs n ≥ 2
+  if (name == "COBYLA") return nlopt::LN_COBYLA;
+  if (name == "NELDERMEAD") return nlopt::LN_NELDERMEAD;
+  if (name == "SBPLX") return nlopt::LN_SBPLX;
+  throw std::invalid_argument("unknown local algorithm \"" + name + "\"");
+}
+
+std::string ResultText(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "objective reached stopval";
+    case nlopt::FTOL_REACHED: return "relative change of the objective below ftol_rel";
+    case nlopt::XTOL_REACHED: return "relative change of x below xtol_rel";
+    case nlopt::MAXEVAL_REACHED: return "evaluation budget reached";
+    case nlopt::MAXTIME_REACHED: return "time limit reached";
+    default: return "NLopt result " + std::to_string(static_cast<int>(r));
+  }
+}
+
+/// One NLopt run's bookkeeping: its evaluations, the objective's exception, a stop request.
+struct Run {
+  const Objective* objective = nullptr;
+  const OptimiseOptions* options = nullptr;
+  const EvaluationObserver* observer = nullptr;
+  std::mutex* observer_mutex = nullptr;
+  Phase phase = Phase::kGlobal;
+  int start = 0;
+  std::vector<Evaluation> evaluations;
+  std::exception_ptr error;
+  bool stop_requested = false;
+  std::string stop_message;
+};
+
+Evaluation EvaluateAt(Run& run, const std::vector<double>& x) {
+  Evaluation e;
+  e.index = static_cast<long>(run.evaluations.size());
+  e.phase = run.phase;
+  e.start = run.start;
+  e.x = x;
+  ObjectiveValue v = (*run.objective)(x);
+  e.failed = v.failed;
+  if (!std::isfinite(v.value)) {
+    v.value = run.options->failure_value;
+    e.failed = true;
+    v.detail["non_finite_objective"] = true;
+  }
+  e.value = v.value;
+  e.detail = std::move(v.detail);
+  if (v.stop) {
+    run.stop_requested = true;
+    if (e.detail.contains("stop_message")) run.stop_message = e.detail["stop_message"];
+  }
+  run.evaluations.push_back(e);
+  if (*run.observer) {
+    const std::lock_guard<std::mutex> lock(*run.observer_mutex);
+    (*run.observer)(e);
+  }
+  return e;
+}
+
+double NloptObjective(unsigned n, const double* x, double* grad, void* data) {
+  (void)grad;  // derivative-free algorithms only
+  Run& run = *static_cast<Run*>(data);
+  try {
+    const Evaluation e = EvaluateAt(run, std::vector<double>(x, x + n));
+    if (run.stop_requested) throw nlopt::forced_stop();
+    return e.value;
+  } catch (const nlopt::forced_stop&) {
+    throw;
+  } catch (...) {
+    run.error = std::current_exception();  // rethrown with its message after optimize()
+    throw nlopt::forced_stop();
+  }
+}
+
+/// Runs `opt` from x and returns its stop reason; the objective's own exception is rethrown.
+std::string RunNlopt(nlopt::opt& opt, Run& run, std::vector<double> x) {
+  opt.set_max_objective(NloptObjective, &run);
+  if (!run.options->maximise) opt.set_min_objective(NloptObjective, &run);
+  double f = 0.0;
+  std::string reason;
+  try {
+    reason = ResultText(opt.optimize(x, f));
+  } catch (const nlopt::forced_stop&) {
+    reason = run.stop_requested ? "stopped by the objective: " + run.stop_message : "forced stop";
+  } catch (const nlopt::roundoff_limited&) {
+    reason = "round-off limited";
+  } catch (const std::exception& e) {
+    if (!run.error) reason = std::string("NLopt: ") + e.what();
+  }
+  if (run.error) std::rethrow_exception(run.error);
+  return reason;
+}
+
+bool Better(double a, double b, bool maximise) { return maximise ? a > b : a < b; }
+
+void Configure(nlopt::opt& opt, const Box& box, const OptimiserSettings& s, long budget) {
+  opt.set_lower_bounds(box.lower);
+  opt.set_upper_bounds(box.upper);
+  opt.set_maxeval(static_cast<int>(std::max<long>(1, budget)));
+  if (s.xtol_rel > 0) opt.set_xtol_rel(s.xtol_rel);
+  if (s.ftol_rel > 0) opt.set_ftol_rel(s.ftol_rel);
+  if (s.max_time_s > 0) opt.set_maxtime(s.max_time_s);
+}
+
+double NormalisedDistance(const std::vector<double>& a, const std::vector<double>& b,
+                          const Box& box) {
+  double d2 = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double w = box.upper[i] - box.lower[i];
+    const double d = w > 0 ? (a[i] - b[i]) / w : 0.0;
+    d2 += d * d;
+  }
+  return std::sqrt(d2);
+}
+
+}  // namespace
+
+const char* ToString(Phase phase) {
+  switch (phase) {
+    case Phase::kWarmStart: return "warm_start";
+    case Phase::kGlobal: return "global";
+    case Phase::kLocal: return "local";
+    case Phase::kRandom: return "random";
+  }
+  return "unknown";
+}
+
+nlohmann::json Evaluation::ToJson() const {
+  nlohmann::json j{{"index", index}, {"phase", ToString(phase)}, {"x", x},
+                   {"value", value}, {"failed", failed}};
+  if (phase == Phase::kLocal) j["start"] = start;
+  if (detail.is_object()) {
+    for (const auto& [k, v] : detail.items()) j[k] = v;
+  }
+  return j;
+}
+
+const std::vector<std::string>& GlobalAlgorithmNames() {
+  static const std::vector<std::string> names = {"DIRECT", "DIRECT_L", "CRS2", "MLSL", "ISRES", "ESCH"};
+  return names;
+}
+const std::vector<std::string>& LocalAlgorithmNames() {
+  static const std::vector<std::string> names = {"BOBYQA", "COBYLA", "NELDERMEAD", "SBPLX", "none"};
+  return names;
+}
+
+std::vector<double> BestSoFar(const std::vector<Evaluation>& history, bool maximise) {
+  std::vector<double> best;
+  for (const Evaluation& e : history) {
+    best.push_back(best.empty() || Better(e.value, best.back(), maximise) ? e.value : best.back());
+  }
+  return best;
+}
+
+OptimiseResult Optimise(const Objective& objective, const Box& box, const OptimiseOptions& options,
+                        const EvaluationObserver& observer) {
+  const Clock::time_point t0 = Clock::now();
+  const std::size_t n = box.lower.size();
+  if (n == 0) throw std::invalid_argument("the search box has no coordinates");
+  if (box.upper.size() != n) throw std::invalid_argument("search box bounds differ in size");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(box.lower[i] < box.upper[i])) {
+      throw std::invalid_argument("search box coordinate " + std::to_string(i) + ": lower " +
+                                  std::to_string(box.lower[i]) + " is not below upper " +
+                                  std::to_string(box.upper[i]));
+    }
+  }
+  const OptimiserSettings& s = options.settings;
+  const nlopt::algorithm global = GlobalAlgorithm(s.algorithm);
+  const bool polish = s.local_algorithm != "none" && s.local_evaluations > 0 && s.local_starts > 0;
+  const int threads = std::max(1, options.threads);
+  std::mutex observer_mutex;
+  auto make_run = [&](Phase phase, int start) {
+    Run r;
+    r.objective = &objective;
+    r.options = &options;
+    r.observer = &observer;
+    r.observer_mutex = &observer_mutex;
+    r.phase = phase;
+    r.start = start;
+    return r;
+  };
+  auto clamp = [&](std::vector<double> x) {
+    for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], box.lower[i], box.upper[i]);
+    return x;
+  };
+
+  OptimiseResult result;
+  std::vector<std::string> reasons;
+
+  // Warm starts (a previous worst point): evaluated first, in parallel, in their order.
+  std::vector<Run> warm(options.warm_starts.size());
+  std::vector<std::exception_ptr> warm_errors(warm.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (warm.size() > 1)
+  for (long i = 0; i < static_cast<long>(warm.size()); ++i) {
+    warm[i] = make_run(Phase::kWarmStart, static_cast<int>(i));
+    try {
+      EvaluateAt(warm[i], clamp(options.warm_starts[i]));
+    } catch (...) {
+      warm_errors[i] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : warm_errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  bool stopped = false;
+  for (const Evaluation& e : options.prior) {
+    result.history.push_back(e);
+    result.history.back().phase = Phase::kWarmStart;
+  }
+  for (Run& r : warm) {
+    for (Evaluation& e : r.evaluations) result.history.push_back(std::move(e));
+    if (r.stop_requested) {
+      stopped = true;
+      reasons.push_back("warm start: stopped by the objective: " + r.stop_message);
+    }
+  }
+
+  // Global phase: NLopt's algorithms are sequential; seeded for the stochastic ones.
+  if (!stopped && s.max_evaluations > 0) {
+    nlopt::srand(options.seed);
+    nlopt::opt opt(global, static_cast<unsigned>(n));
+    Configure(opt, box, s, s.max_evaluations);
+    if (s.population > 0) opt.set_population(static_cast<unsigned>(s.population));
+    if (global == nlopt::G_MLSL_LDS) {
+      nlopt::opt local(LocalAlgorithm(s.local_algorithm, static_cast<unsigned>(n)),
+                       static_cast<unsigned>(n));
+      if (s.xtol_rel > 0) local.set_xtol_rel(s.xtol_rel);
+      if (s.ftol_rel > 0) local.set_ftol_rel(s.ftol_rel);
+      local.set_maxeval(static_cast<int>(std::max<long>(1, s.local_evaluations)));
+      opt.set_local_optimizer(local);
+    }
+    std::vector<double> x0(n);
+    for (std::size_t i = 0; i < n; ++i) x0[i] = 0.5 * (box.lower[i] + box.upper[i]);
+    if (!options.initial_x.empty()) x0 = clamp(options.initial_x);
+    Run run = make_run(Phase::kGlobal, 0);
+    reasons.push_back("global " + s.algorithm + ": " + RunNlopt(opt, run, x0));
+    stopped = run.stop_requested;
+    for (Evaluation& e : run.evaluations) result.history.push_back(std::move(e));
+  }
+
+  // Local polish from the best distinct points so far, in parallel, combined in start order.
+  if (polish && !stopped) {
+    std::vector<const Evaluation*> order;
+    for (const Evaluation& e : result.history) order.push_back(&e);
+    std::stable_sort(order.begin(), order.end(), [&](const Evaluation* a, const Evaluation* b) {
+      return Better(a->value, b->value, options.maximise);
+    });
+    std::vector<std::vector<double>> starts;
+    for (const Evaluation* e : order) {
+      if (static_cast<int>(starts.size()) >= s.local_starts) break;
+      if (e->failed) continue;
+      bool distinct = true;
+      for (const std::vector<double>& x : starts) {
+        distinct = distinct && NormalisedDistance(x, e->x, box) > kDistinctStart;
+      }
+      if (distinct) starts.push_back(e->x);
+    }
+    std::vector<Run> runs(starts.size());
+    std::vector<std::string> local_reasons(starts.size());
+    std::vector<std::exception_ptr> errors(starts.size());
+// One start: no parallel region, so an objective that parallelises itself (design's inner
+    // search) keeps its threads.
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (starts.size() > 1)
+    for (long i = 0; i < static_cast<long>(starts.size()); ++i) {
+      runs[i] = make_run(Phase::kLocal, static_cast<int>(i));
+      try {
+        nlopt::opt local(LocalAlgorithm(s.local_algorithm, static_cast<unsigned>(n)),
+                         static_cast<unsigned>(n));
+        Configure(local, box, s, s.local_evaluations);
+        std::vector<double> step(n);
+        for (std::size_t k = 0; k < n; ++k) step[k] = kPolishStep * (box.upper[k] - box.lower[k]);
+        local.set_initial_step(step);
+        local_reasons[i] = RunNlopt(local, runs[i], starts[i]);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+    for (const std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      reasons.push_back("polish " + std::to_string(i) + " " + s.local_algorithm + ": " +
+                        local_reasons[i]);
+      for (Evaluation& e : runs[i].evaluations) result.history.push_back(std::move(e));
+    }
+  }
+
+  for (std::size_t i = 0; i < result.history.size(); ++i) {
+    Evaluation& e = result.history[i];
+    e.index = static_cast<long>(i);
+    if (e.failed) ++result.failed;
+    if (i == 0 || Better(e.value, result.value, options.maximise)) {
+      result.value = e.value;
+      result.x = e.x;
+    }
+  }
+  result.evaluations = static_cast<long>(result.history.size());
+  for (const std::string& r : reasons) {
+    result.stop_reason += (result.stop_reason.empty() ? "" : "; ") + r;
+  }
+
+  // Random sampling with the same budget: u ~ Philox(seed, index, dimension), in parallel.
+  if (s.random_comparison) {
+    const long budget = result.evaluations;
+    std::vector<Run> runs(static_cast<std::size_t>(budget));
+    std::vector<std::exception_ptr> errors(runs.size());
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (long i = 0; i < budget; ++i) {
+      runs[i] = make_run(Phase::kRandom, 0);
+      try {
+        std::vector<double> x(n);
+        for (std::size_t k = 0; k < n; ++k) {
+          const double u = analysis::PhiloxUniform(options.seed, static_cast<std::uint64_t>(i),
+                                                   static_cast<std::uint32_t>(k), kRandomStream);
+          x[k] = box.lower[k] + u * (box.upper[k] - box.lower[k]);
+        }
+        EvaluateAt(runs[i], x);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+    for (const std::exception_ptr& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
+    for (long i = 0; i < budget; ++i) {
+      Evaluation e = runs[i].evaluations.front();
+      e.index = i;
+      if (i == 0 || Better(e.value, result.random_best_value, options.maximise)) {
+        result.random_best_value = e.value;
+        result.random_best_x = e.x;
+      }
+      result.random.push_back(std::move(e));
+    }
+  }
+  result.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace tumbledock::search

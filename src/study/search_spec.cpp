@@ -1,0 +1,264 @@
+#include "study/search_spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "study/campaign_spec.h"
+
+namespace tumbledock::study {
+namespace {
+
+using nlohmann::json;
+
+SearchShape ShapeOf(const std::string& name) {
+  if (name == "debris_spin_direction" || name == "misalignment_direction") {
+    return SearchShape::kDirection;
+  }
+  if (name == "initial_position_offset_m" || name == "initial_velocity_offset_m_s") {
+    return SearchShape::kVector;
+  }
+  return SearchShape::kScalar;
+}
+
+/// Bounds a scalar parameter's values must respect (those of campaign_spec.cpp's catalogue).
+Bounds ScalarBounds(const std::string& name) {
+  if (name == "inertia_ratio") return Bounds{0.5, std::nullopt, std::nullopt};
+  if (name == "debris_spin_deg_s" || name == "misalignment_mm") return Bounds::NonNegative();
+  return Bounds::Positive();
+}
+
+std::string Str(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+SearchParameter ReadParameter(StudyReader& r, const std::string& name) {
+  const std::string at = "/search/uncertain/" + name;
+  SearchParameter p;
+  p.name = name;
+  p.shape = ShapeOf(name);
+  const bool has_value = r.Has(at + "/value");
+  if (has_value && (r.Has(at + "/min") || r.Has(at + "/max") || r.Has(at + "/range"))) {
+    r.AddIssue(at, "give either value (fixed) or its range, not both");
+  }
+  switch (p.shape) {
+    case SearchShape::kScalar: {
+      if (r.Has(at + "/range")) r.AddIssue(at + "/range", "only a direction has a range \"sphere\"");
+      const Bounds b = ScalarBounds(name);
+      if (has_value) {
+        p.fixed = {r.RequiredNumber(at + "/value", b)};
+      } else {
+        const double lo = r.RequiredNumber(at + "/min", b);
+        const double hi = r.RequiredNumber(at + "/max", b);
+        if (lo > hi) {
+          r.AddIssue(at + "/min", "lower bound " + Str(lo) + " is above the upper bound " + Str(hi) +
+                                      "; swap them");
+        }
+        if (lo == hi) p.fixed = {lo};
+        p.lower = {lo};
+        p.upper = {hi};
+      }
+      break;
+    }
+    case SearchShape::kDirection: {
+      if (has_value) {
+        const Vector3d v = r.Vector3(at + "/value", Vector3d::UnitZ());
+        if (v.norm() == 0.0) r.AddIssue(at + "/value", "a direction cannot be the zero vector");
+        p.fixed = {v.x(), v.y(), v.z()};
+      } else {
+        r.Choice(at + "/range", "sphere", {"sphere"});
+        if (r.Has(at + "/min") || r.Has(at + "/max")) {
+          r.AddIssue(at, "a direction is searched over the whole sphere (range \"sphere\") or fixed (value)");
+        }
+      }
+      break;
+    }
+    case SearchShape::kVector: {
+      if (has_value) {
+        const Vector3d v = r.Vector3(at + "/value", Vector3d::Zero());
+        p.fixed = {v.x(), v.y(), v.z()};
+      } else {
+        if (!r.Has(at + "/min")) r.AddIssue(at + "/min", "missing: the lower corner of the box");
+        if (!r.Has(at + "/max")) r.AddIssue(at + "/max", "missing: the upper corner of the box");
+        const Vector3d lo = r.Vector3(at + "/min", Vector3d::Zero());
+        const Vector3d hi = r.Vector3(at + "/max", Vector3d::Zero());
+        for (int k = 0; k < 3; ++k) {
+          if (lo(k) > hi(k)) {
+            r.AddIssue(at + "/min/" + std::to_string(k),
+                       "lower bound " + Str(lo(k)) + " is above the upper bound " + Str(hi(k)));
+          }
+        }
+        p.lower = {lo.x(), lo.y(), lo.z()};
+        p.upper = {hi.x(), hi.y(), hi.z()};
+        if (lo == hi) p.fixed = p.lower;
+      }
+      break;
+    }
+  }
+  return p;
+}
+
+OptimiserSettings ReadOptimiser(StudyReader& r, const std::string& at, OptimiserSettings o) {
+  o.algorithm = r.Choice(at + "/algorithm", o.algorithm,
+                         {"DIRECT", "DIRECT_L", "CRS2", "MLSL", "ISRES", "ESCH"});
+  o.local_algorithm = r.Choice(at + "/local_algorithm", o.local_algorithm,
+                               {"BOBYQA", "COBYLA", "NELDERMEAD", "SBPLX", "none"});
+  o.max_evaluations = r.Integer(at + "/max_evaluations", o.max_evaluations,
+                                Bounds{1.0, std::nullopt, 1.0e7});
+  o.local_evaluations = r.Integer(at + "/local_evaluations", o.local_evaluations,
+                                  Bounds{0.0, std::nullopt, 1.0e7});
+  o.local_starts = static_cast<int>(r.Integer(at + "/local_starts", o.local_starts,
+                                              Bounds{0.0, std::nullopt, 1000.0}));
+  o.xtol_rel = r.Number(at + "/xtol_rel", o.xtol_rel, Bounds::NonNegative());
+  o.ftol_rel = r.Number(at + "/ftol_rel", o.ftol_rel, Bounds::NonNegative());
+  o.max_time_s = r.Number(at + "/max_time_s", o.max_time_s, Bounds::NonNegative());
+  o.population = static_cast<int>(r.Integer(at + "/population", o.population,
+                                            Bounds{0.0, std::nullopt, 1.0e6}));
+  o.random_comparison = r.Boolean(at + "/random_comparison", o.random_comparison);
+  if (o.algorithm == "MLSL" && o.local_algorithm == "none") {
+    r.AddIssue(at + "/local_algorithm", "MLSL needs a local algorithm");
+  }
+  return o;
+}
+
+}  // namespace
+
+bool SearchParameter::Searched() const { return fixed.empty(); }
+
+int SearchParameter::Dimensions() const {
+  if (!Searched()) return 0;
+  return shape == SearchShape::kScalar ? 1 : 3;
+}
+
+int UncertainSet::Dimensions() const {
+  int n = 0;
+  for (const SearchParameter& p : parameters) n += p.Dimensions();
+  return n;
+}
+
+const SearchParameter* UncertainSet::Find(const std::string& name) const {
+  for (const SearchParameter& p : parameters) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+void UncertainSet::Fix(const std::string& name, std::vector<double> value) {
+  SearchParameter p;
+  p.name = name;
+  p.shape = ShapeOf(name);
+  p.fixed = std::move(value);
+  for (SearchParameter& q : parameters) {
+    if (q.name == name) {
+      q = p;
+      return;
+    }
+  }
+  parameters.push_back(p);
+}
+
+void UncertainSet::SetRange(const std::string& name, double lower, double upper) {
+  SearchParameter p;
+  p.name = name;
+  p.shape = SearchShape::kScalar;
+  p.lower = {lower};
+  p.upper = {upper};
+  if (lower == upper) p.fixed = {lower};
+  for (SearchParameter& q : parameters) {
+    if (q.name == name) {
+      q = p;
+      return;
+    }
+  }
+  parameters.push_back(p);
+}
+
+SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
+  SearchSpec spec;
+  if (!r.Has("/search")) {
+    r.AddIssue("/search", "a search study needs a search section (uncertain set, optimiser)");
+    return spec;
+  }
+  const json& uncertain = r.Has("/search/uncertain")
+                              ? r.document().at(json::json_pointer("/search/uncertain"))
+                              : json::object();
+  const std::vector<std::string>& known = CampaignParameterNames();
+  for (const auto& [name, entry] : uncertain.items()) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      r.AddIssue("/search/uncertain/" + name, "unknown parameter; known: " + list);
+      continue;
+    }
+    (void)entry;
+    spec.uncertain.parameters.push_back(ReadParameter(r, name));
+  }
+  if (kind != SearchKind::kDesign && spec.uncertain.Dimensions() == 0) {
+    r.AddIssue("/search/uncertain",
+               "the uncertain set is empty: give at least one parameter with min < max or a "
+               "direction with range \"sphere\"");
+  }
+  spec.optimiser = ReadOptimiser(r, "/search/optimiser", spec.optimiser);
+
+  if (kind == SearchKind::kDesign) {
+    DesignSpec& d = spec.design;
+    const std::string at = "/search/design";
+    d.R_wheel_min = r.Number(at + "/R_wheel/min", d.R_wheel_min, Bounds::Positive());
+    d.R_wheel_max = r.Number(at + "/R_wheel/max", d.R_wheel_max, Bounds::Positive());
+    if (d.R_wheel_min > d.R_wheel_max) {
+      r.AddIssue(at + "/R_wheel/min", "lower bound " + Str(d.R_wheel_min) +
+                                          " is above the upper bound " + Str(d.R_wheel_max));
+    }
+    d.R_thrust_min = r.Number(at + "/R_thrust/min", d.R_thrust_min, Bounds::Positive());
+    d.R_thrust_max = r.Number(at + "/R_thrust/max", d.R_thrust_max, Bounds::Positive());
+    if (d.R_thrust_min > d.R_thrust_max) {
+      r.AddIssue(at + "/R_thrust/min", "lower bound " + Str(d.R_thrust_min) +
+                                           " is above the upper bound " + Str(d.R_thrust_max));
+    }
+    d.capture_time_limit = r.Number(at + "/capture_time_limit_s", d.capture_time_limit,
+                                    Bounds::Positive());
+    d.capture_penalty = r.Number(at + "/capture_penalty_Nms", d.capture_penalty,
+                                 Bounds::NonNegative());
+    d.curve_points = static_cast<int>(r.Integer(at + "/curve_points", d.curve_points,
+                                                Bounds{1.0, std::nullopt, 1000.0}));
+    d.outer_evaluations = r.Integer(at + "/outer_evaluations", d.outer_evaluations,
+                                    Bounds{0.0, std::nullopt, 1.0e5});
+    for (const char* n : {"R_wheel", "R_thrust"}) {
+      if (spec.uncertain.Find(n) != nullptr) {
+        r.AddIssue(std::string("/search/uncertain/") + n,
+                   "the design chooses R: it cannot also be uncertain");
+      }
+    }
+  } else if (r.Has("/search/design")) {
+    r.AddIssue("/search/design", "only meaningful for kind design");
+  }
+  if (kind == SearchKind::kSizing) {
+    SizingSpec& s = spec.sizing;
+    s.margin = r.Number("/search/sizing/margin", s.margin, Bounds{1.0, std::nullopt, std::nullopt});
+    if (r.Has("/search/sizing/spin_max_deg_s")) {
+      const json& v = r.document().at(json::json_pointer("/search/sizing/spin_max_deg_s"));
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        s.spin_max_deg_s.push_back(r.RequiredNumber(
+            "/search/sizing/spin_max_deg_s/" + std::to_string(k), Bounds::Positive()));
+      }
+    } else {
+      r.resolved()[json::json_pointer("/search/sizing/spin_max_deg_s")] = json::array();
+    }
+    const SearchParameter* spin = spec.uncertain.Find("debris_spin_deg_s");
+    if (!s.spin_max_deg_s.empty() && spin == nullptr) {
+      r.AddIssue("/search/sizing/spin_max_deg_s",
+                 "the table varies the largest spin: give search/uncertain/debris_spin_deg_s");
+    }
+    if (spec.uncertain.Find("wheel_momentum_max_Nms") != nullptr) {
+      r.AddIssue("/search/uncertain/wheel_momentum_max_Nms",
+                 "the sizing chooses H_max: it cannot be uncertain");
+    }
+  } else if (r.Has("/search/sizing")) {
+    r.AddIssue("/search/sizing", "only meaningful for kind sizing");
+  }
+  return spec;
+}
+
+}  // namespace tumbledock::study
