@@ -37,6 +37,7 @@ add_subdirectory(src/boundary)
 add_subdirectory(src/study)
 add_subdirectory(src/search)
 add_subdirectory(src/report)
+add_subdirectory(src/feasibility)
 add_subdirectory(src/cli)
 
 if(TUMBLEDOCK_BUILD_TESTS)

@@ -3,6 +3,8 @@
 /// 0 success, 2 invalid input (ConfigError), 1 anything else.
 #include <string>
 
+#include "study/study.h"
+
 namespace tumbledock::cli {
 
 inline constexpr int kExitSuccess = 0;
@@ -31,6 +33,11 @@ struct RerunOptions {
 /// Runs a study and writes its outputs (report.json, trajectory.csv or cases.jsonl, figures)
 /// into the folder. A campaign that stops before its last case (--stop-after) returns 1.
 int Run(const RunOptions& options);
+
+/// Runs an already loaded study (read from `study_path`) into `dir`, then writes report.html:
+/// the body of Run, also used by a feasibility study for each of its parts.
+int RunStudy(const study::Study& s, const std::string& study_path, const std::string& dir,
+             const RunOptions& options);
 
 /// Reproduces one case of a finished (or interrupted) campaign as a simulation with its full
 /// trajectory and figures; reports whether its metrics equal the stored record.

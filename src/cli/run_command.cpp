@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/search_commands.h"
 #include "analysis/campaign.h"
 #include "analysis/statistics.h"
 #include "core/error.h"
@@ -246,7 +247,7 @@ int Run(const RunOptions& options) {
   fs::create_directories(dir);
   provenance.study_file = path;
   provenance.seed = s.seed;
-  provenance.threads = s.IsCampaign() ? ThreadCount(options.threads) : 1;
+  provenance.threads = s.IsCampaign() || s.IsSearch() ? ThreadCount(options.threads) : 1;
   if (options.resume && !s.IsCampaign()) {
     throw ConfigError(path, "/kind", "--resume applies to montecarlo and sweep studies only");
   }
@@ -258,6 +259,15 @@ int Run(const RunOptions& options) {
     case study::StudyKind::kMonteCarlo:
     case study::StudyKind::kSweep:
       code = RunCampaignStudy(s, dir, options, provenance);
+      break;
+    case study::StudyKind::kWorstCase:
+      code = RunWorstCase(s, dir, options, provenance);
+      break;
+    case study::StudyKind::kDesign:
+      code = RunDesign(s, dir, options, provenance);
+      break;
+    case study::StudyKind::kSizing:
+      code = RunSizing(s, dir, options, provenance);
       break;
   }
   if (code == kExitSuccess) WriteHumanReport(dir, options.quiet);

@@ -12,6 +12,9 @@ const char* ToString(StudyKind kind) {
     case StudyKind::kSimulation: return "simulation";
     case StudyKind::kMonteCarlo: return "montecarlo";
     case StudyKind::kSweep: return "sweep";
+    case StudyKind::kWorstCase: return "worstcase";
+    case StudyKind::kDesign: return "design";
+    case StudyKind::kSizing: return "sizing";
   }
   return "unknown";
 }
@@ -35,9 +38,12 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
                                            std::to_string(version));
   }
   const std::string kind =
-      reader.Choice("/kind", "simulation", {"simulation", "montecarlo", "sweep"});
+      reader.Choice("/kind", "simulation", {"simulation", "montecarlo", "sweep", "worstcase", "design", "sizing"});
   study.kind = kind == "montecarlo" ? StudyKind::kMonteCarlo
                : kind == "sweep"    ? StudyKind::kSweep
+               : kind == "worstcase" ? StudyKind::kWorstCase
+               : kind == "design"   ? StudyKind::kDesign
+               : kind == "sizing"   ? StudyKind::kSizing
                                     : StudyKind::kSimulation;
   const std::string stem = file.empty() ? "study" : std::filesystem::path(file).stem().string();
   study.name = reader.String("/name", stem);
@@ -51,9 +57,16 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   } else if (reader.Has("/campaign")) {
     reader.AddIssue("/campaign", "only meaningful for kinds montecarlo and sweep");
   }
+  if (study.IsSearch()) {
+    study.search = ReadSearchSpec(reader, study.kind == StudyKind::kWorstCase ? SearchKind::kWorstCase
+                                          : study.kind == StudyKind::kDesign  ? SearchKind::kDesign
+                                                                              : SearchKind::kSizing);
+  } else if (reader.Has("/search")) {
+    reader.AddIssue("/search", "only meaningful for kinds worstcase, design and sizing");
+  }
   reader.ThrowIfIssues();
   study.resolved = reader.resolved();
-  if (study.IsCampaign() && study.assumed_misalignment_follows_true &&
+  if ((study.IsCampaign() || study.IsSearch()) && study.assumed_misalignment_follows_true &&
       study.simulation.control.mode == ControlMode::kSdre) {
     // Absent means "each case's true misalignment"; the resolved default (the base case's) would
     // freeze the belief when the study is reloaded (rerun, resume).

@@ -8,6 +8,7 @@
 #include "analysis/campaign.h"
 #include "analysis/sampling.h"
 #include "study/campaign_spec.h"
+#include "study/search_spec.h"
 #include "study/simulation_spec.h"
 
 namespace tumbledock::study {
@@ -16,7 +17,8 @@ inline constexpr int kStudySchemaVersion = 1;
 
 /// simulation: one docking run; montecarlo: N cases drawn from parameter distributions;
 /// sweep: a full grid over one to three parameters (study/campaign_spec.h).
-enum class StudyKind { kSimulation, kMonteCarlo, kSweep };
+/// worstcase, design, sizing: NLopt searches over an uncertain set (study/search_spec.h).
+enum class StudyKind { kSimulation, kMonteCarlo, kSweep, kWorstCase, kDesign, kSizing };
 const char* ToString(StudyKind kind);
 
 struct Study {
@@ -28,9 +30,13 @@ struct Study {
   nlohmann::json resolved;  ///< the study with every default filled in
   SimulationSpec simulation;  ///< the base simulation (every kind has one)
   analysis::CampaignDesign campaign;  ///< montecarlo and sweep only
+  SearchSpec search;                  ///< worstcase, design and sizing only
   /// No control/sdre/assumed_misalignment given: each case's controller believes its true one.
   bool assumed_misalignment_follows_true = true;
-  bool IsCampaign() const { return kind != StudyKind::kSimulation; }
+  bool IsSearch() const {
+    return kind == StudyKind::kWorstCase || kind == StudyKind::kDesign || kind == StudyKind::kSizing;
+  }
+  bool IsCampaign() const { return kind != StudyKind::kSimulation && !IsSearch(); }
 };
 
 /// The case function of a campaign study: its parameters applied to the base simulation, run.

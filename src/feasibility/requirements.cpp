@@ -1,0 +1,124 @@
+#include "feasibility/requirements.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace tumbledock::feasibility {
+
+const char* ToString(RequirementStatus status) {
+  switch (status) {
+    case RequirementStatus::kMet: return "met";
+    case RequirementStatus::kMarginal: return "marginal";
+    case RequirementStatus::kNotMet: return "not_met";
+    case RequirementStatus::kUnconstrained: return "unconstrained";
+    case RequirementStatus::kNotEvaluated: return "not_evaluated";
+  }
+  return "unknown";
+}
+
+const char* ToString(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::kFeasible: return "feasible";
+    case Verdict::kMarginal: return "marginal";
+    case Verdict::kInfeasible: return "infeasible";
+  }
+  return "unknown";
+}
+
+Requirement::Requirement(std::string name, std::string unit, std::string description,
+                         std::optional<double> available)
+    : name_(std::move(name)),
+      unit_(std::move(unit)),
+      description_(std::move(description)),
+      available_(available) {}
+
+void Requirement::Observe(double demand, const std::string& case_label) {
+  if (!std::isfinite(demand)) return;
+  ++observations_;
+  // Strictly larger: among equal demands the first case observed (nominal, then case order)
+  // sets it, so the table does not depend on anything but the order of the parts.
+  if (!required_ || demand > *required_) {
+    required_ = demand;
+    if (!unbounded_) set_by_ = case_label;
+  }
+}
+
+void Requirement::ObserveUnbounded(const std::string& case_label, const std::string& why) {
+  ++observations_;
+  if (!unbounded_) {
+    unbounded_ = true;
+    set_by_ = case_label;
+    unbounded_why_ = why;
+  }
+}
+
+std::optional<double> Requirement::Margin() const {
+  if (!available_ || unbounded_ || !required_) return std::nullopt;
+  return (*available_ - *required_) / *available_;
+}
+
+RequirementStatus Requirement::Status(double margin_required) const {
+  if (unbounded_) return RequirementStatus::kNotMet;
+  if (!required_) return RequirementStatus::kNotEvaluated;
+  if (!available_) return RequirementStatus::kUnconstrained;
+  const double margin = *Margin();
+  if (margin < 0.0) return RequirementStatus::kNotMet;
+  if (margin < margin_required) return RequirementStatus::kMarginal;
+  return RequirementStatus::kMet;
+}
+
+nlohmann::json Requirement::ToJson(double margin_required) const {
+  using nlohmann::json;
+  const std::optional<double> margin = Margin();
+  json j{{"name", name_},
+         {"description", description_},
+         {"unit", unit_},
+         {"required", unbounded_ || !required_ ? json(nullptr) : json(*required_)},
+         {"available", available_ ? json(*available_) : json(nullptr)},
+         {"margin", margin ? json(*margin) : json(nullptr)},
+         {"status", ToString(Status(margin_required))},
+         {"set_by", set_by_},
+         {"observations", observations_}};
+  if (unbounded_) j["unbounded"] = unbounded_why_;
+  if (unbounded_ && required_) j["largest_finite"] = *required_;
+  return j;
+}
+
+Assessment Assess(const std::vector<Requirement>& requirements, double margin_required) {
+  std::vector<std::string> failing, marginal;
+  for (const Requirement& r : requirements) {
+    const RequirementStatus s = r.Status(margin_required);
+    if (s == RequirementStatus::kNotMet || s == RequirementStatus::kNotEvaluated) {
+      failing.push_back(r.name() + " (" + ToString(s) + (r.set_by().empty() ? "" : ", " + r.set_by()) + ")");
+    } else if (s == RequirementStatus::kMarginal) {
+      marginal.push_back(r.name());
+    }
+  }
+  const auto join = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (std::size_t i = 0; i < names.size(); ++i) out += (i ? "; " : "") + names[i];
+    return out;
+  };
+  std::ostringstream margin_text;
+  margin_text << margin_required;
+  if (!failing.empty()) return {Verdict::kInfeasible, "not met: " + join(failing)};
+  if (!marginal.empty()) {
+    return {Verdict::kMarginal,
+            "margin below " + margin_text.str() + " (but not negative): " + join(marginal)};
+  }
+  return {Verdict::kFeasible, "every constrained requirement has margin ≥ " + margin_text.str()};
+}
+
+std::string VerdictRules() {
+  return "feasible: every constrained requirement has margin ≥ margin_required; marginal: none "
+         "is negative but some margin is in [0, margin_required); infeasible: some margin is "
+         "negative, some case did not capture, or a requirement could not be evaluated. "
+         "Requirements without an available value are reported but not judged.";
+}
+
+std::string MarginDefinition() {
+  return "(available − required) / available, the fraction of the capacity left over the "
+         "largest demand found (nominal, Monte Carlo cases, worst-case search)";
+}
+
+}  // namespace tumbledock::feasibility
