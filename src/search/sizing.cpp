@@ -1,0 +1,81 @@
+#include "search/sizing.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/constants.h"
+#include "study/campaign_spec.h"
+
+namespace tumbledock::search {
+namespace {
+
+/// The largest spin of a set [deg/s] (its upper bound, or the fixed value, or the base spin).
+double LargestSpin(const study::SimulationSpec& base, const UncertainSet& set) {
+  const SearchParameter* p = set.Find("debris_spin_deg_s");
+  if (p == nullptr) return base.initial.w_DI_D.norm() / kDegToRad;
+  return p->Searched() ? p->upper[0] : p->fixed[0];
+}
+
+}  // namespace
+
+sim::RunMetrics SimulateWithWheel(const study::SimulationSpec& base, const UncertainSet& set,
+                                  const std::vector<double>& x, double wheel_momentum,
+                                  double wheel_torque, bool assumed_misalignment_follows_true) {
+  study::SimulationSpec spec = SpecAt(base, set, x, assumed_misalignment_follows_true);
+  spec.plant.limits.wheel_momentum = wheel_momentum;
+  spec.plant.limits.wheel_torque = wheel_torque;
+  return study::RunCase(spec).metrics;
+}
+
+SizingResult SizeWheel(const study::SimulationSpec& base, const UncertainSet& set,
+                       const study::SizingSpec& sizing, const WorstCaseSettings& settings,
+                       std::uint64_t seed, int threads, const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SizingResult r;
+  r.worst = FindWorstCase(base, set, settings, seed, threads, progress);
+  r.simulations += r.worst.evaluations + static_cast<long>(r.worst.search.random.size());
+  r.required_wheel_momentum = r.worst.peak_demanded_wheel_momentum;
+  r.required_wheel_torque = r.worst.worst.peak_wheel_torque;
+  r.recommended_wheel_momentum = sizing.margin * r.required_wheel_momentum;
+  r.recommended_wheel_torque = sizing.margin * r.required_wheel_torque;
+  r.lower_bound = PhysicalLowerBound(base.plant.chaser.inertia_C, LargestSpin(base, set) * kDegToRad);
+  r.verification = SimulateWithWheel(base, set, r.worst.x, r.recommended_wheel_momentum,
+                                     r.recommended_wheel_torque,
+                                     settings.assumed_misalignment_follows_true);
+  ++r.simulations;
+  r.verified = r.verification.captured && !r.verification.saturated;
+
+  // The table: the same search with the largest spin at each value.
+  const SearchParameter* spin = set.Find("debris_spin_deg_s");
+  std::vector<double> last;
+  for (const double s_max : sizing.spin_max_deg_s) {
+    UncertainSet row_set = set;
+    const double lo = spin != nullptr && spin->Searched() ? std::min(spin->lower[0], s_max) : s_max;
+    row_set.SetRange("debris_spin_deg_s", lo, s_max);
+    WorstCaseSettings s = settings;
+    s.optimiser.random_comparison = false;
+    if (!last.empty() && static_cast<int>(last.size()) == row_set.Dimensions()) s.warm_starts = {last};
+    const Progress tagged = [&](const Evaluation& e) {
+      if (!progress) return;
+      Evaluation copy = e;
+      copy.detail["sizing_spin_max_deg_s"] = s_max;
+      progress(copy);
+    };
+    const WorstCaseResult w = FindWorstCase(base, row_set, s, seed, threads, tagged);
+    last = w.x;
+    SizingRow row;
+    row.spin_max_deg_s = s_max;
+    row.required_wheel_momentum = w.peak_demanded_wheel_momentum;
+    row.required_wheel_torque = w.worst.peak_wheel_torque;
+    row.lower_bound = PhysicalLowerBound(base.plant.chaser.inertia_C, s_max * kDegToRad);
+    row.captured = w.worst.captured;
+    row.evaluations = w.evaluations;
+    row.worst_parameters = w.parameters;
+    r.simulations += w.evaluations;
+    r.table.push_back(row);
+  }
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace tumbledock::search
