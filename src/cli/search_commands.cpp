@@ -72,6 +72,8 @@ search::WorstCaseSettings SettingsOf(const study::Study& s) {
   search::WorstCaseSettings w;
   w.optimiser = s.search.optimiser;
   w.assumed_misalignment_follows_true = s.assumed_misalignment_follows_true;
+  w.runaway_wheel_momentum = s.search.runaway_wheel_momentum;
+  w.runaway_factor = s.search.runaway_factor;
   return w;
 }
 
@@ -127,6 +129,12 @@ void Finish(const study::Study& s, const std::string& dir, report::Provenance pr
   }
 }
 
+long RunawayCount(const std::vector<search::Evaluation>& history) {
+  long n = 0;
+  for (const search::Evaluation& e : history) n += e.detail.value("runaway", false) ? 1 : 0;
+  return n;
+}
+
 json RandomJson(const search::WorstCaseResult& w) {
   if (!w.random_worst) return nullptr;
   const double search = w.peak_demanded_wheel_momentum;
@@ -163,6 +171,7 @@ int RunWorstCase(const study::Study& s, const std::string& dir, const RunOptions
               {"evaluations", w.evaluations},
               {"simulations", w.evaluations + static_cast<long>(w.search.random.size())},
               {"failed_evaluations", w.search.failed},
+              {"runaway_evaluations", RunawayCount(w.search.history)},
               {"wall_time_s", w.search.wall_time},
               {"algorithm", s.search.optimiser.algorithm},
               {"local_algorithm", s.search.optimiser.local_algorithm},

@@ -29,6 +29,7 @@ PointOutcome FromJson(const json& j) {
     p.wheel_momentum_limit = j["wheel_momentum_limit"].get<double>();
   }
   p.saturated = j.value("saturated", false);
+  p.runaway = j.value("runaway", false);
   p.saturation_time = j["saturation_time"].is_number() ? j["saturation_time"].get<double>() : 0.0;
   p.captured = j.value("captured", false);
   p.capture_time = j["capture_time"].is_number() ? j["capture_time"].get<double>() : 0.0;
@@ -77,6 +78,7 @@ json PointOutcome::ToJson() const {
               {"peak_demanded_wheel_momentum", peak_demanded_wheel_momentum},
               {"wheel_momentum_limit", wheel_momentum_limit ? json(*wheel_momentum_limit) : json(nullptr)},
               {"saturated", saturated},
+              {"runaway", runaway},
               {"saturation_time", saturated ? json(saturation_time) : json(nullptr)},
               {"captured", captured},
               {"capture_time", captured ? json(capture_time) : json(nullptr)},
@@ -136,7 +138,11 @@ PointOutcome EvaluatePoint(const study::SimulationSpec& base, const UncertainSet
   const std::optional<double> H_max = spec.plant.limits.wheel_momentum;
   spec.plant.limits.wheel_momentum.reset();
   spec.settings.wheel_momentum_threshold = H_max;
-  spec.settings.stop_above_wheel_momentum = settings.stop_above_wheel_momentum;
+  std::optional<double> cap = settings.runaway_wheel_momentum;
+  if (!cap && H_max) cap = settings.runaway_factor * *H_max;
+  std::optional<double> stop = settings.stop_above_wheel_momentum;
+  if (cap && (!stop || *cap < *stop)) stop = cap;
+  spec.settings.stop_above_wheel_momentum = stop;
   const sim::RunMetrics m = study::RunCase(spec).metrics;
 
   PointOutcome p;
@@ -145,6 +151,11 @@ PointOutcome EvaluatePoint(const study::SimulationSpec& base, const UncertainSet
   p.message = m.message;
   const bool box = spec.plant.limits.envelope == dynamics::WheelEnvelope::kBox;
   p.peak_demanded_wheel_momentum = box ? m.peak_wheel_momentum_per_wheel : m.peak_wheel_momentum;
+  if (cap && m.status == sim::RunStatus::kStoppedAboveWheelMomentum &&
+      p.peak_demanded_wheel_momentum > *cap) {
+    p.runaway = true;
+    p.peak_demanded_wheel_momentum = *cap;  // min(peak, cap): see the header
+  }
   p.wheel_momentum_limit = H_max;
   p.saturated = H_max.has_value() && m.threshold_exceeded;
   p.saturation_time = m.threshold_time;

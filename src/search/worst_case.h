@@ -23,6 +23,11 @@
 ///               sphere is special. The price is one flat (radial) coordinate, which DIRECT and
 ///               BOBYQA tolerate. |v| < 1e-9 (the cube's centre, DIRECT's first sample) maps to
 ///               the base spec's direction.
+/// Runaway demand: some points of wide sets make the closed loop run away (the demanded momentum
+/// grows without bound, 1e40 N·m·s and beyond, until the state overflows). Such a value says
+/// nothing beyond "far above any wheel", and it would swamp the search. So every run stops once
+/// the demand exceeds the runaway cap (runaway_factor × H_max, or runaway_wheel_momentum), is
+/// recorded as `runaway` and scores the cap: the objective is min(peak demand, cap).
 /// Failure policy: a run that ends in a Riccati failure or divergence is recorded with its
 /// status and scores its peak |h_w| reached before the failure when finite, else 0 (documented
 /// value kFailedRunObjective); the search continues.
@@ -50,6 +55,9 @@ struct WorstCaseSettings {
   /// Each evaluation stops its run once |h_w| exceeds this [N·m·s] (the value then is only a
   /// lower bound of the demand); none = run to capture or the time limit.
   std::optional<double> stop_above_wheel_momentum;
+  /// Runaway cap [N·m·s]: given, or runaway_factor × H_max (none without H_max).
+  std::optional<double> runaway_wheel_momentum;
+  double runaway_factor = 10.0;  ///< [-]
   /// End the search at the first saturating evaluation (stop_reason says so).
   bool stop_at_first_saturation = false;
   /// The controller believes the true misalignment of each point (campaign_spec.h default).
@@ -66,6 +74,7 @@ struct PointOutcome {
   double peak_demanded_wheel_momentum = 0.0;  ///< envelope measure, envelope lifted [N·m·s]
   std::optional<double> wheel_momentum_limit; ///< H_max of the point [N·m·s]
   bool saturated = false;              ///< demanded peak > H_max
+  bool runaway = false;                ///< stopped at the runaway cap (demand ≥ cap)
   double saturation_time = 0.0;        ///< first crossing of H_max [s] (when saturated)
   bool captured = false;
   double capture_time = 0.0;           ///< [s]

@@ -201,6 +201,10 @@ SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
                "direction with range \"sphere\"");
   }
   spec.optimiser = ReadOptimiser(r, "/search/optimiser", spec.optimiser);
+  spec.runaway_wheel_momentum =
+      r.OptionalNumber("/search/runaway_wheel_momentum_Nms", Bounds::Positive());
+  spec.runaway_factor = r.Number("/search/runaway_factor", spec.runaway_factor,
+                                 Bounds{1.0, std::nullopt, std::nullopt});
 
   if (kind == SearchKind::kDesign) {
     DesignSpec& d = spec.design;

@@ -75,6 +75,10 @@ struct SizingSpec {
 
 struct SearchSpec {
   UncertainSet uncertain;
+  /// A run stops once its demand exceeds this (search/worst_case.h: runaway) [N·m·s]; none:
+  /// runaway_factor × H_max.
+  std::optional<double> runaway_wheel_momentum;
+  double runaway_factor = 10.0;  ///< [-]
   OptimiserSettings optimiser;
   DesignSpec design;   ///< kind design only
   SizingSpec sizing;   ///< kind sizing only
