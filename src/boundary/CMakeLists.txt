@@ -3,3 +3,10 @@
 tumbledock_add_library(boundary
   SOURCES root_finder.cpp surface_fit.cpp parallel_points.cpp
   DEPS tumbledock::core Eigen3::Eigen Ceres::ceres OpenMP::OpenMP_CXX)
+
+# The boundary study's run, report result and figures: above study/ and search/ (it runs the
+# inner worst-case search), below cli/.
+tumbledock_add_library(boundary_study
+  SOURCES boundary_study.cpp boundary_output.cpp
+  DEPS tumbledock::boundary tumbledock::search tumbledock::study tumbledock::report
+       tumbledock::analysis nlohmann_json::nlohmann_json)

@@ -7,6 +7,8 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/boundary_command.h"
+#include "cli/feasibility_command.h"
 #include "cli/search_commands.h"
 #include "analysis/campaign.h"
 #include "analysis/statistics.h"
@@ -239,16 +241,23 @@ int Rerun(const RerunOptions& options) {
 }
 
 int Run(const RunOptions& options) {
-  report::Provenance provenance;
-  provenance.start = std::chrono::system_clock::now();
   const std::string path = ResolveStudyPath(options.study_path);
   const study::Study s = study::LoadStudy(path);
   const std::string dir = options.out_dir.empty() ? DefaultOutDir(path, s.name) : options.out_dir;
+  return RunStudy(s, path, dir, options);
+}
+
+int RunStudy(const study::Study& s, const std::string& path, const std::string& dir,
+             const RunOptions& options) {
+  report::Provenance provenance;
+  provenance.start = std::chrono::system_clock::now();
   fs::create_directories(dir);
   provenance.study_file = path;
   provenance.seed = s.seed;
-  provenance.threads = s.IsCampaign() || s.IsSearch() ? ThreadCount(options.threads) : 1;
-  if (options.resume && !s.IsCampaign()) {
+  provenance.threads = s.IsCampaign() || s.IsSearch() || s.kind == study::StudyKind::kBoundary
+                           ? ThreadCount(options.threads)
+                           : 1;
+  if (options.resume && (!s.IsCampaign() || s.kind == study::StudyKind::kFeasibility)) {
     throw ConfigError(path, "/kind", "--resume applies to montecarlo and sweep studies only");
   }
   int code = kExitFailure;
@@ -259,6 +268,12 @@ int Run(const RunOptions& options) {
     case study::StudyKind::kMonteCarlo:
     case study::StudyKind::kSweep:
       code = RunCampaignStudy(s, dir, options, provenance);
+      break;
+    case study::StudyKind::kBoundary:
+      code = RunBoundary(s, dir, options, provenance);
+      break;
+    case study::StudyKind::kFeasibility:
+      code = RunFeasibility(s, dir, options, provenance);
       break;
     case study::StudyKind::kWorstCase:
       code = RunWorstCase(s, dir, options, provenance);

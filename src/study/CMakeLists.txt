@@ -6,8 +6,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 configure_file(embedded_schemas.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/study/embedded_schemas.h @ONLY)
 
 tumbledock_add_library(study
-  SOURCES json_io.cpp schema_validation.cpp study_reader.cpp simulation_spec.cpp campaign_spec.cpp search_spec.cpp feasibility_spec.cpp study.cpp
-  DEPS tumbledock::analysis tumbledock::sim nlohmann_json::nlohmann_json
+  SOURCES json_io.cpp schema_validation.cpp study_reader.cpp simulation_spec.cpp campaign_spec.cpp search_spec.cpp feasibility_spec.cpp boundary_spec.cpp study.cpp
+  DEPS tumbledock::analysis tumbledock::sim tumbledock::boundary nlohmann_json::nlohmann_json
   PRIVATE_DEPS valijson)
 target_include_directories(tumbledock_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # GCC 12 reports a false -Wrestrict inside valijson's json_pointer.hpp (std::string::replace after

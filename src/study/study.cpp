@@ -12,9 +12,11 @@ const char* ToString(StudyKind kind) {
     case StudyKind::kSimulation: return "simulation";
     case StudyKind::kMonteCarlo: return "montecarlo";
     case StudyKind::kSweep: return "sweep";
+    case StudyKind::kFeasibility: return "feasibility";
     case StudyKind::kWorstCase: return "worstcase";
     case StudyKind::kDesign: return "design";
     case StudyKind::kSizing: return "sizing";
+    case StudyKind::kBoundary: return "boundary";
   }
   return "unknown";
 }
@@ -38,13 +40,16 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
                                            std::to_string(version));
   }
   const std::string kind =
-      reader.Choice("/kind", "simulation", {"simulation", "montecarlo", "sweep", "worstcase", "design", "sizing"});
-  study.kind = kind == "montecarlo" ? StudyKind::kMonteCarlo
-               : kind == "sweep"    ? StudyKind::kSweep
-               : kind == "worstcase" ? StudyKind::kWorstCase
-               : kind == "design"   ? StudyKind::kDesign
-               : kind == "sizing"   ? StudyKind::kSizing
-                                    : StudyKind::kSimulation;
+      reader.Choice("/kind", "simulation", {"simulation", "montecarlo", "sweep", "feasibility",
+                                               "worstcase", "design", "sizing", "boundary"});
+  study.kind = kind == "montecarlo"    ? StudyKind::kMonteCarlo
+               : kind == "sweep"       ? StudyKind::kSweep
+               : kind == "feasibility" ? StudyKind::kFeasibility
+               : kind == "worstcase"   ? StudyKind::kWorstCase
+               : kind == "design"      ? StudyKind::kDesign
+               : kind == "sizing"      ? StudyKind::kSizing
+               : kind == "boundary"    ? StudyKind::kBoundary
+                                       : StudyKind::kSimulation;
   const std::string stem = file.empty() ? "study" : std::filesystem::path(file).stem().string();
   study.name = reader.String("/name", stem);
   study.description = reader.String("/description", "");
@@ -52,21 +57,49 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
       reader.Integer("/seed", 1, Bounds{0.0, std::nullopt, 9.0e15}));
   study.simulation = ReadSimulationSpec(reader);
   study.assumed_misalignment_follows_true = !reader.Has("/control/sdre/assumed_misalignment");
-  if (study.IsCampaign()) {
+  if (study.kind == StudyKind::kFeasibility) {
+    study.feasibility = ReadFeasibilitySpec(reader, study.simulation.settings.duration);
+    // Its Monte Carlo part is a montecarlo campaign over the uncertainty.
+    if (reader.Has("/campaign")) study.campaign = ReadCampaignDesign(reader, false, study.seed);
+  } else if (study.IsCampaign()) {
     study.campaign = ReadCampaignDesign(reader, study.kind == StudyKind::kSweep, study.seed);
   } else if (reader.Has("/campaign")) {
     reader.AddIssue("/campaign", "only meaningful for kinds montecarlo and sweep");
   }
-  if (study.IsSearch()) {
-    study.search = ReadSearchSpec(reader, study.kind == StudyKind::kWorstCase ? SearchKind::kWorstCase
+  if (study.kind == StudyKind::kFeasibility) {
+    // Its worst-case, sizing and boundary parts share the search section (read as sizing's, the
+    // superset: uncertain set, optimiser and sizing settings).
+    if (reader.Has("/search")) study.search = ReadSearchSpec(reader, SearchKind::kSizing);
+  } else if (study.IsSearch() || study.kind == StudyKind::kBoundary) {
+    // A boundary study's search section is its inner worst-case search.
+    study.search = ReadSearchSpec(reader, study.kind == StudyKind::kWorstCase ||
+                                                  study.kind == StudyKind::kBoundary
+                                              ? SearchKind::kWorstCase
                                           : study.kind == StudyKind::kDesign  ? SearchKind::kDesign
                                                                               : SearchKind::kSizing);
   } else if (reader.Has("/search")) {
     reader.AddIssue("/search", "only meaningful for kinds worstcase, design and sizing");
   }
+  if (study.kind == StudyKind::kFeasibility && reader.Has("/boundary")) {
+    // The feasibility's boundary part searches the shared set without what the boundary fixes
+    // (the spin magnitude and its coordinates): cli/feasibility_command.cpp removes them.
+    SearchSpec inner = study.search;
+    std::erase_if(inner.uncertain.parameters, [&](const SearchParameter& p) {
+      return p.name == "debris_spin_deg_s" || reader.Has("/boundary/coordinates/" + p.name);
+    });
+    study.boundary = ReadBoundarySpec(reader, study.simulation, inner);
+  } else if (study.kind == StudyKind::kBoundary) {
+    study.boundary = ReadBoundarySpec(reader, study.simulation, study.search);
+  } else if (reader.Has("/boundary") && study.kind != StudyKind::kFeasibility) {
+    reader.AddIssue("/boundary", "only meaningful for kind boundary");
+  }
+  if (study.kind != StudyKind::kFeasibility && reader.Has("/feasibility")) {
+    reader.AddIssue("/feasibility", "only meaningful for kind feasibility");
+  }
   reader.ThrowIfIssues();
   study.resolved = reader.resolved();
-  if ((study.IsCampaign() || study.IsSearch()) && study.assumed_misalignment_follows_true &&
+  if ((study.IsCampaign() || study.IsSearch() || study.kind == StudyKind::kBoundary) &&
+      study.assumed_misalignment_follows_true &&
       study.simulation.control.mode == ControlMode::kSdre) {
     // Absent means "each case's true misalignment"; the resolved default (the base case's) would
     // freeze the belief when the study is reloaded (rerun, resume).

@@ -7,7 +7,9 @@
 
 #include "analysis/campaign.h"
 #include "analysis/sampling.h"
+#include "study/boundary_spec.h"
 #include "study/campaign_spec.h"
+#include "study/feasibility_spec.h"
 #include "study/search_spec.h"
 #include "study/simulation_spec.h"
 
@@ -16,9 +18,11 @@ namespace tumbledock::study {
 inline constexpr int kStudySchemaVersion = 1;
 
 /// simulation: one docking run; montecarlo: N cases drawn from parameter distributions;
-/// sweep: a full grid over one to three parameters (study/campaign_spec.h).
+/// sweep: a full grid over one to three parameters (study/campaign_spec.h); feasibility: the
+/// mission report composing the other kinds (study/feasibility_spec.h).
 /// worstcase, design, sizing: NLopt searches over an uncertain set (study/search_spec.h).
-enum class StudyKind { kSimulation, kMonteCarlo, kSweep, kWorstCase, kDesign, kSizing };
+enum class StudyKind { kSimulation, kMonteCarlo, kSweep, kFeasibility, kWorstCase, kDesign, kSizing,
+                       kBoundary };
 const char* ToString(StudyKind kind);
 
 struct Study {
@@ -29,14 +33,18 @@ struct Study {
   std::uint64_t seed = 1;
   nlohmann::json resolved;  ///< the study with every default filled in
   SimulationSpec simulation;  ///< the base simulation (every kind has one)
-  analysis::CampaignDesign campaign;  ///< montecarlo and sweep only
-  SearchSpec search;                  ///< worstcase, design and sizing only
+  analysis::CampaignDesign campaign;  ///< montecarlo and sweep; feasibility: its Monte Carlo
+  FeasibilitySpec feasibility;        ///< feasibility only
+  SearchSpec search;                  ///< worstcase, design and sizing; boundary: its inner search
+  BoundarySpec boundary;              ///< boundary only (study/boundary_spec.h)
   /// No control/sdre/assumed_misalignment given: each case's controller believes its true one.
   bool assumed_misalignment_follows_true = true;
   bool IsSearch() const {
     return kind == StudyKind::kWorstCase || kind == StudyKind::kDesign || kind == StudyKind::kSizing;
   }
-  bool IsCampaign() const { return kind != StudyKind::kSimulation && !IsSearch(); }
+  bool IsCampaign() const {
+    return kind != StudyKind::kSimulation && kind != StudyKind::kBoundary && !IsSearch();
+  }
 };
 
 /// The case function of a campaign study: its parameters applied to the base simulation, run.

@@ -2,3 +2,4 @@
 # the real model (small and fast).
 tumbledock_add_test(boundary_root_finder_test SOURCES root_finder_test.cpp DEPS tumbledock::boundary)
 tumbledock_add_test(boundary_surface_fit_test SOURCES surface_fit_test.cpp DEPS tumbledock::boundary)
+tumbledock_add_test(boundary_study_test SOURCES boundary_study_test.cpp DEPS tumbledock::boundary_study)

@@ -1,0 +1,190 @@
+#include "boundary/boundary_study.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <mutex>
+
+#include "analysis/sampling.h"
+#include "boundary/parallel_points.h"
+#include "core/constants.h"
+#include "search/worst_case.h"
+
+namespace tumbledock::boundary {
+namespace {
+
+/// Philox stream of the verification coordinates (distinct from every campaign stream).
+constexpr std::uint32_t kVerificationStream = 0x76e1f1u;
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+SpinEvaluation WorstCaseAtSpin(const study::Study& s, const std::vector<double>& z,
+                               double spin_deg_s) {
+  const study::BoundarySpec& b = s.boundary;
+  study::UncertainSet set = s.search.uncertain;
+  for (std::size_t j = 0; j < b.coordinates.size(); ++j) set.Fix(b.coordinates[j].name, {z[j]});
+  set.Fix("debris_spin_deg_s", {spin_deg_s});
+
+  search::WorstCaseSettings ws;
+  ws.optimiser = s.search.optimiser;
+  ws.optimiser.random_comparison = false;  // the boundary needs the worst case, not a benchmark
+  ws.stop_above_wheel_momentum = b.wheel_momentum_max * (1.0 + b.stop_margin);
+  ws.stop_at_first_saturation = b.stop_at_first_saturation;
+  ws.assumed_misalignment_follows_true = s.assumed_misalignment_follows_true;
+
+  const search::WorstCaseResult w = search::FindWorstCase(s.simulation, set, ws, s.seed, 1);
+  SpinEvaluation e;
+  e.spin_deg_s = spin_deg_s;
+  e.worst_peak = w.peak_demanded_wheel_momentum;
+  e.saturated = w.peak_demanded_wheel_momentum > b.wheel_momentum_max;
+  e.simulations = w.evaluations;
+  e.worst_parameters = w.parameters;
+  e.stop_reason = w.stop_reason;
+  return e;
+}
+
+BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const study::BoundarySpec& b = s.boundary;
+  BoundaryRun run;
+  run.physical_bound_deg_s =
+      b.wheel_momentum_max / s.boundary.SurfaceModel(s.simulation).chaser_inertia * kRadToDeg;
+
+  // 1. Boundary points: a root search of worst cases each.
+  const std::vector<std::vector<double>> coordinates = b.PointCoordinates(s.seed);
+  const long n = static_cast<long>(coordinates.size());
+  run.points.resize(static_cast<std::size_t>(n));
+  std::mutex progress_mutex;
+  auto describe = [&](const std::vector<double>& z) {
+    std::string t;
+    for (std::size_t j = 0; j < z.size(); ++j) {
+      t += (j ? ", " : "") + b.coordinates[j].name + " = " + std::to_string(z[j]);
+    }
+    return t;
+  };
+  const std::vector<std::string> errors = RunTasks(
+      n, options.threads,
+      [&](long i) {
+        BoundaryPoint& p = run.points[static_cast<std::size_t>(i)];
+        p.index = i;
+        p.coordinates = coordinates[static_cast<std::size_t>(i)];
+        p.root = FindSignChange(
+            [&](double spin) {
+              SpinEvaluation e = WorstCaseAtSpin(s, p.coordinates, spin);
+              p.simulations += e.simulations;
+              const double f = e.worst_peak - b.wheel_momentum_max;
+              p.evaluations.push_back(std::move(e));
+              return f;
+            },
+            b.spin);
+        if (!options.quiet) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          std::cerr << s.name << ": point " << i << " (" << describe(p.coordinates) << "): "
+                    << ToString(p.root.status);
+          if (p.root.HasRoot()) std::cerr << ", omega_crit = " << p.root.root << " deg/s";
+          std::cerr << " after " << p.root.evaluations << " spins, " << p.simulations
+                    << " simulations (" << Seconds(start) << " s)\n";
+        }
+      });
+  for (long i = 0; i < n; ++i) {
+    BoundaryPoint& p = run.points[static_cast<std::size_t>(i)];
+    p.error = errors[static_cast<std::size_t>(i)];
+    if (!p.error.empty()) {
+      p.index = i;
+      p.coordinates = coordinates[static_cast<std::size_t>(i)];
+    }
+    run.simulations += p.simulations;
+  }
+
+  // 2. Fit over the points with a root (censored and failed points are excluded and counted).
+  std::vector<std::vector<double>> z;
+  std::vector<double> omega;
+  long censored = 0, failed = 0;
+  for (const BoundaryPoint& p : run.points) {
+    if (p.HasRoot()) {
+      z.push_back(p.coordinates);
+      omega.push_back(p.root.root);
+    } else if (p.error.empty() && p.root.status != RootStatus::kNonFinite) {
+      ++censored;
+    } else {
+      ++failed;
+    }
+  }
+  const SurfaceModelSpec model = b.SurfaceModel(s.simulation);
+  FitSettings fs;
+  fs.loss = b.fit.loss;
+  fs.loss_scale = b.fit.loss_scale;
+  fs.cv_folds = b.fit.cv_folds;
+  fs.seed = s.seed;
+  run.fit_message = std::to_string(z.size()) + " points with a root; " + std::to_string(censored) +
+                    " censored and " + std::to_string(failed) + " failed points excluded";
+  if (static_cast<int>(z.size()) < model.CoefficientCount()) {
+    run.fit_message += "; too few to determine " + std::to_string(model.CoefficientCount()) +
+                       " coefficients: no fit";
+  } else {
+    try {
+      run.fit = FitSurface(model, z, omega, fs);
+    } catch (const std::exception& e) {
+      run.fit_message += std::string("; fit failed: ") + e.what();
+    }
+  }
+  if (!options.quiet) std::cerr << s.name << ": fit: " << run.fit_message << "\n";
+
+  // 3. Verification on both sides of the fitted surface.
+  const long nv = b.verification.points;
+  if (!run.fit) {
+    run.verification_message = "no fit: nothing to verify";
+  } else if (nv > 0) {
+    for (long v = 0; v < nv; ++v) {
+      std::vector<double> zv;
+      for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
+        const double u = analysis::PhiloxUniform(s.seed, static_cast<std::uint64_t>(v),
+                                                 static_cast<std::uint32_t>(j), kVerificationStream);
+        zv.push_back(b.coordinates[j].min + u * (b.coordinates[j].max - b.coordinates[j].min));
+      }
+      const double w = PredictSurface(model, run.fit->coefficients, zv);
+      for (int side = 0; side < 2; ++side) {
+        VerificationCase c;
+        c.index = v;
+        c.coordinates = zv;
+        c.omega_fit = w;
+        c.expected_saturated = side == 1;
+        c.spin_deg_s = w * (side == 1 ? b.verification.outside_factor : b.verification.inside_factor);
+        run.verification.push_back(c);
+      }
+    }
+    const std::vector<std::string> verrors = RunTasks(
+        static_cast<long>(run.verification.size()), options.threads, [&](long k) {
+          VerificationCase& c = run.verification[static_cast<std::size_t>(k)];
+          if (!std::isfinite(c.spin_deg_s) || c.spin_deg_s <= 0.0) {
+            c.error = "the fitted surface is undefined or not positive here";
+            return;
+          }
+          c.outcome = WorstCaseAtSpin(s, c.coordinates, c.spin_deg_s);
+          c.correct = c.outcome.saturated == c.expected_saturated;
+        });
+    long correct = 0, ran = 0;
+    for (std::size_t k = 0; k < run.verification.size(); ++k) {
+      VerificationCase& c = run.verification[k];
+      if (c.error.empty()) c.error = verrors[k];
+      run.simulations += c.outcome.simulations;
+      if (c.error.empty()) {
+        ++ran;
+        correct += c.correct;
+      }
+    }
+    run.verification_message = std::to_string(correct) + " of " + std::to_string(ran) +
+                               " verification runs classified correctly";
+    if (!options.quiet) std::cerr << s.name << ": verification: " << run.verification_message << "\n";
+  } else {
+    run.verification_message = "no verification points requested";
+  }
+  run.wall_time = Seconds(start);
+  return run;
+}
+
+}  // namespace tumbledock::boundary

@@ -1,0 +1,98 @@
+#pragma once
+/// The boundary study's run (kind "boundary"): for each point z of the design, the critical spin
+/// ω_crit(z) at which the worst-case peak demanded wheel momentum reaches H_max, a Ceres fit of
+/// ω_crit over z, and a verification by simulation on both sides of the fitted surface.
+///
+///   f_z(ω) = max over the search set of peak_demanded(ω, z, ·) − H_max      [N·m·s]
+///
+/// (search::FindWorstCase with debris_spin_deg_s and the coordinates fixed; the envelope lifted,
+/// so "f ≥ 0" is "some member of the set saturates"). Runs stop once |h_w| > H_max·(1 + ε) and,
+/// by default, the inner search stops at its first saturating run: only the sign of f matters
+/// for a root, and the root finder (boundary/root_finder.h) tolerates the step-like f this gives.
+/// A point with no sign change in the spin range is censored (status below_range / above_range),
+/// reported, and left out of the fit.
+///
+/// Verification: `points` coordinates z_v drawn by Philox (seed, v) uniformly in the box; at
+/// ω_in = inside_factor·ω_fit(z_v) the worst case must not saturate, at ω_out =
+/// outside_factor·ω_fit(z_v) it must; correct_fraction = correct / cases run.
+///
+/// Parallelism and determinism: boundary points (and verification cases) run on `threads`
+/// OpenMP threads, each with a single-threaded inner search seeded by the study seed; results go
+/// to per-point slots, so they are identical for any thread count.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "boundary/root_finder.h"
+#include "boundary/surface_fit.h"
+#include "study/study.h"
+
+namespace tumbledock::boundary {
+
+/// The worst case at one spin magnitude (one value of f).
+struct SpinEvaluation {
+  double spin_deg_s = 0.0;
+  double worst_peak = 0.0;      ///< peak demanded wheel momentum of the worst case [N·m·s]
+  bool saturated = false;       ///< worst_peak > H_max
+  long simulations = 0;
+  nlohmann::json worst_parameters;
+  std::string stop_reason;
+};
+
+struct BoundaryPoint {
+  long index = 0;
+  std::vector<double> coordinates;
+  RootResult root;              ///< along the spin [deg/s]; f in N·m·s
+  std::vector<SpinEvaluation> evaluations;
+  long simulations = 0;
+  std::string error;            ///< an exception's message (the point then has no root)
+  bool HasRoot() const { return error.empty() && root.HasRoot(); }
+};
+
+struct VerificationCase {
+  long index = 0;               ///< verification point v
+  std::vector<double> coordinates;
+  double omega_fit = 0.0;       ///< [deg/s]
+  double spin_deg_s = 0.0;      ///< factor·ω_fit
+  bool expected_saturated = false;
+  SpinEvaluation outcome;
+  bool correct = false;
+  std::string error;
+};
+
+struct BoundaryRun {
+  std::vector<BoundaryPoint> points;
+  std::optional<SurfaceFit> fit;
+  std::string fit_message;      ///< why there is no fit, or what was excluded
+  std::vector<VerificationCase> verification;
+  std::string verification_message;
+  long simulations = 0;
+  double wall_time = 0.0;       ///< [s]
+  double physical_bound_deg_s = 0.0;  ///< H_max/λ_max(I_C) [deg/s]
+};
+
+struct BoundaryOptions {
+  int threads = 1;
+  bool quiet = false;
+};
+
+/// Runs the study (kind boundary). Throws only for bugs; numerical outcomes are statuses.
+BoundaryRun RunBoundaryStudy(const study::Study& study, const BoundaryOptions& options);
+
+/// The worst case at spin ω [deg/s] for coordinates z (one evaluation of f; single-threaded).
+SpinEvaluation WorstCaseAtSpin(const study::Study& study, const std::vector<double>& z,
+                               double spin_deg_s);
+
+/// The `result` object of report.json (schemas/report.schema.json, boundary_result).
+nlohmann::json BoundaryResultJson(const study::Study& study, const BoundaryRun& run,
+                                  const nlohmann::json& files);
+
+/// Writes the figures' data and gnuplot script into `directory` and runs gnuplot: boundary
+/// points with the fitted surface (slices; a contour map for two or more coordinates) and the
+/// physical bound, and the acceptable area in the (spin, coordinate) plane of each coordinate
+/// (paper Fig. 9). Returns the PNGs written; `warning` receives gnuplot's complaint.
+std::vector<std::string> PlotBoundary(const std::string& directory, const study::Study& study,
+                                      const BoundaryRun& run, std::string* warning);
+
+}  // namespace tumbledock::boundary

@@ -1,0 +1,252 @@
+#include "study/boundary_spec.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tumbledock::study {
+namespace {
+
+using nlohmann::json;
+
+struct CoordinateInfo {
+  const char* name;
+  Bounds bounds;
+};
+
+const std::vector<CoordinateInfo>& Catalogue() {
+  static const std::vector<CoordinateInfo> c = {
+      {"inertia_ratio", Bounds{0.5, std::nullopt, std::nullopt}},
+      {"misalignment_mm", Bounds::NonNegative()},
+      {"R_wheel", Bounds::Positive()},
+      {"R_thrust", Bounds::Positive()},
+  };
+  return c;
+}
+
+std::string Known() {
+  std::string s;
+  for (const CoordinateInfo& c : Catalogue()) s += (s.empty() ? "" : ", ") + std::string(c.name);
+  return s;
+}
+
+}  // namespace
+
+const char* ToString(BoundaryDesign design) {
+  switch (design) {
+    case BoundaryDesign::kGrid: return "grid";
+    case BoundaryDesign::kSobol: return "sobol";
+    case BoundaryDesign::kLatinHypercube: return "lhs";
+  }
+  return "unknown";
+}
+
+const std::vector<std::string>& BoundaryCoordinateNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const CoordinateInfo& c : Catalogue()) n.push_back(c.name);
+    return n;
+  }();
+  return names;
+}
+
+boundary::SurfaceModelSpec BoundarySpec::SurfaceModel(const SimulationSpec& base) const {
+  boundary::SurfaceModelSpec m;
+  m.kind = fit.model;
+  m.degree = fit.degree;
+  for (std::size_t j = 0; j < coordinates.size(); ++j) {
+    m.coordinates.push_back({coordinates[j].name, coordinates[j].min, coordinates[j].max});
+    if (coordinates[j].name == "misalignment_mm") m.misalignment_coordinate = static_cast<int>(j);
+  }
+  m.fixed_misalignment_mm = base.plant.chaser.thrust_offset_C.norm() * 1e3;
+  m.wheel_momentum_max = wheel_momentum_max;
+  // The tracking bound over all spin directions: λ_max(I_C)·|w| (MODEL.md).
+  Eigen::SelfAdjointEigenSolver<Matrix3d> eig(base.plant.chaser.inertia_C);
+  m.chaser_inertia = eig.eigenvalues().maxCoeff();
+  return m;
+}
+
+std::vector<std::vector<double>> BoundarySpec::PointCoordinates(std::uint64_t seed) const {
+  analysis::CampaignDesign d;
+  d.seed = seed;
+  if (design == BoundaryDesign::kGrid) {
+    d.kind = analysis::CampaignKind::kSweep;
+    d.cases = 1;
+    for (const BoundaryCoordinate& c : coordinates) {
+      analysis::GridAxis axis;
+      axis.name = c.name;
+      for (long k = 0; k < c.points; ++k) {
+        axis.values.push_back(c.points == 1 ? 0.5 * (c.min + c.max)
+                                            : c.min + (c.max - c.min) * static_cast<double>(k) /
+                                                          static_cast<double>(c.points - 1));
+      }
+      d.cases *= c.points;
+      d.grid.push_back(axis);
+    }
+  } else {
+    d.kind = analysis::CampaignKind::kMonteCarlo;
+    d.cases = points;
+    d.sampling = design == BoundaryDesign::kSobol ? analysis::Sampling::kSobol
+                                                  : analysis::Sampling::kLatinHypercube;
+    for (const BoundaryCoordinate& c : coordinates) {
+      analysis::ParameterDistribution p;
+      p.name = c.name;
+      p.kind = analysis::DistributionKind::kUniform;
+      p.min = c.min;
+      p.max = c.max;
+      d.parameters.push_back(p);
+    }
+  }
+  const analysis::CaseSampler sampler(d);
+  std::vector<std::vector<double>> out;
+  for (long i = 0; i < d.cases; ++i) {
+    const analysis::CaseParameters cp = sampler.Case(i);
+    std::vector<double> z;
+    for (const BoundaryCoordinate& c : coordinates) z.push_back(cp.Find(c.name)->at(0));
+    out.push_back(z);
+  }
+  return out;
+}
+
+BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
+                              const SearchSpec& inner) {
+  BoundarySpec b;
+  if (!r.Has("/boundary")) {
+    r.AddIssue("/boundary", "a boundary study needs a boundary section (coordinates, spin range)");
+    return b;
+  }
+  if (base.plant.limits.wheel_momentum) {
+    b.wheel_momentum_max = *base.plant.limits.wheel_momentum;
+  } else {
+    r.AddIssue("/actuators/wheel_momentum_max_Nms",
+               "a boundary study needs the wheel momentum limit H_max whose boundary it finds");
+  }
+
+  // Coordinates.
+  const json& section = r.document().at(json::json_pointer("/boundary"));
+  const std::string design =
+      r.Choice("/boundary/design", "grid", {"grid", "sobol", "lhs"});
+  b.design = design == "sobol" ? BoundaryDesign::kSobol
+             : design == "lhs" ? BoundaryDesign::kLatinHypercube
+                               : BoundaryDesign::kGrid;
+  if (!section.contains("coordinates") || !section["coordinates"].is_object() ||
+      section["coordinates"].empty()) {
+    r.AddIssue("/boundary/coordinates", "needs at least one coordinate; known: " + Known());
+  } else {
+    for (const auto& [name, value] : section["coordinates"].items()) {
+      const std::string at = "/boundary/coordinates/" + name;
+      const auto info = std::find_if(Catalogue().begin(), Catalogue().end(),
+                                     [&](const CoordinateInfo& c) { return name == c.name; });
+      if (info == Catalogue().end()) {
+        r.AddIssue(at, name == "debris_spin_deg_s"
+                           ? "the spin magnitude is what the boundary solves for (boundary/spin_deg_s)"
+                           : "not a boundary coordinate; known: " + Known());
+        continue;
+      }
+      BoundaryCoordinate c;
+      c.name = name;
+      c.min = r.RequiredNumber(at + "/min", info->bounds);
+      c.max = r.RequiredNumber(at + "/max", info->bounds);
+      if (!(c.max > c.min)) {
+        r.AddIssue(at + "/max", "empty range: max = " + std::to_string(c.max) +
+                                    " must be above min = " + std::to_string(c.min));
+      }
+      if (b.design == BoundaryDesign::kGrid) {
+        c.points = r.Integer(at + "/points", 3, Bounds{1.0, std::nullopt, 1000.0});
+      } else if (r.Has(at + "/points")) {
+        r.AddIssue(at + "/points", "per-coordinate points belong to the grid design; a " + design +
+                                       " design takes boundary/points");
+      }
+      b.coordinates.push_back(c);
+    }
+  }
+  if (b.design == BoundaryDesign::kGrid) {
+    if (r.Has("/boundary/points")) {
+      r.AddIssue("/boundary/points", "a grid's points are the product of its coordinates' points");
+    }
+    b.points = 1;
+    for (const BoundaryCoordinate& c : b.coordinates) b.points *= c.points;
+  } else {
+    b.points = r.Integer("/boundary/points", 16, Bounds{1.0, std::nullopt, 100000.0});
+  }
+
+  // Root finder along the spin magnitude [deg/s].
+  const std::string s = "/boundary/spin_deg_s";
+  b.spin.x_min = r.Number(s + "/min", 0.0, Bounds::NonNegative());
+  b.spin.x_max = r.Number(s + "/max", 60.0, Bounds::Positive());
+  b.spin.x_lo = r.Number(s + "/initial_lower", 10.0, Bounds::NonNegative());
+  b.spin.x_hi = r.Number(s + "/initial_upper", 25.0, Bounds::Positive());
+  b.spin.x_tolerance_abs = r.Number(s + "/tolerance", 0.1, Bounds::Positive());
+  b.spin.max_evaluations =
+      static_cast<int>(r.Integer(s + "/max_evaluations", 16, Bounds{2.0, std::nullopt, 1000.0}));
+  b.spin.expand_factor = r.Number(s + "/expand_factor", 1.6, Bounds{std::nullopt, 1.0, 100.0});
+  if (!(b.spin.x_min <= b.spin.x_lo && b.spin.x_lo < b.spin.x_hi && b.spin.x_hi <= b.spin.x_max)) {
+    r.AddIssue(s, "needs min <= initial_lower < initial_upper <= max [deg/s]");
+  }
+  b.stop_margin = r.Number("/boundary/stop_margin", 0.05, Bounds::NonNegative());
+  b.stop_at_first_saturation = r.Boolean("/boundary/stop_at_first_saturation", true);
+
+  // Fit.
+  const std::string model = r.Choice("/boundary/fit/model", "polynomial",
+                                     {"polynomial", "tracking_plus_misalignment"});
+  b.fit.model = model == "polynomial" ? boundary::SurfaceModelKind::kPolynomial
+                                      : boundary::SurfaceModelKind::kTrackingPlusMisalignment;
+  b.fit.degree = static_cast<int>(r.Integer("/boundary/fit/degree", 2));
+  if (b.fit.degree < 0 || b.fit.degree > 12) {
+    r.AddIssue("/boundary/fit/degree", "a polynomial's total degree must be 0..12, got " +
+                                           std::to_string(b.fit.degree));
+  }
+  if (b.fit.model != boundary::SurfaceModelKind::kPolynomial && r.Has("/boundary/fit/degree")) {
+    r.AddIssue("/boundary/fit/degree", "only the polynomial model has a degree");
+  }
+  const std::string loss = r.Choice("/boundary/fit/loss", "squared", {"squared", "huber", "cauchy"});
+  b.fit.loss = loss == "huber"    ? boundary::LossKind::kHuber
+               : loss == "cauchy" ? boundary::LossKind::kCauchy
+                                  : boundary::LossKind::kSquared;
+  b.fit.loss_scale = r.Number("/boundary/fit/loss_scale_deg_s", 1.0, Bounds::Positive());
+  b.fit.cv_folds = static_cast<int>(r.Integer("/boundary/fit/cv_folds", 4, Bounds{0.0, std::nullopt, 1000.0}));
+  if (b.fit.cv_folds == 1) r.AddIssue("/boundary/fit/cv_folds", "k-fold needs k >= 2 (0: none)");
+  if (!r.HasIssues()) {
+    const boundary::SurfaceModelSpec m = b.SurfaceModel(base);
+    const long coefficients = m.CoefficientCount();
+    if (b.points < coefficients) {
+      r.AddIssue(b.fit.model == boundary::SurfaceModelKind::kPolynomial ? "/boundary/fit/degree"
+                                                                        : "/boundary/fit/model",
+                 std::to_string(b.points) + " boundary points cannot determine the " +
+                     std::to_string(coefficients) + " coefficients of the " + model +
+                     " model; add points or lower the degree");
+    }
+  }
+
+  // Verification.
+  const std::string v = "/boundary/verification";
+  b.verification.points = r.Integer(v + "/points", 6, Bounds{0.0, std::nullopt, 100000.0});
+  b.verification.inside_factor = r.Number(v + "/inside_factor", 0.97, Bounds{std::nullopt, 0.0, 1.0});
+  b.verification.outside_factor = r.Number(v + "/outside_factor", 1.03, Bounds{1.0, std::nullopt, 10.0});
+  if (b.verification.inside_factor >= 1.0) {
+    r.AddIssue(v + "/inside_factor", "must be below 1 (a spin just inside the surface)");
+  }
+  if (b.verification.outside_factor <= 1.0) {
+    r.AddIssue(v + "/outside_factor", "must be above 1 (a spin just outside the surface)");
+  }
+
+  if (r.Has("/boundary/reference")) {
+    b.reference_label = r.String("/boundary/reference/label", "reference");
+    b.reference_spin_deg_s = r.RequiredNumber("/boundary/reference/spin_deg_s", Bounds::Positive());
+  }
+
+  // The inner worst-case search: the study's search section, with the spin magnitude and the
+  // coordinates fixed per evaluation (they must not be searched there too).
+  for (const SearchParameter& p : inner.uncertain.parameters) {
+    const bool clash = p.name == "debris_spin_deg_s" ||
+                       std::any_of(b.coordinates.begin(), b.coordinates.end(),
+                                   [&](const BoundaryCoordinate& c) { return c.name == p.name; });
+    if (clash) {
+      r.AddIssue("/search/uncertain/" + p.name,
+                 "fixed by the boundary study at each point (spin magnitude or a coordinate); "
+                 "remove it from the search set");
+    }
+  }
+  return b;
+}
+
+}  // namespace tumbledock::study

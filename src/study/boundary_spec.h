@@ -1,0 +1,89 @@
+#pragma once
+/// Boundary studies (kind "boundary", issue 6): where the wheels begin to saturate, as the critical
+/// debris spin ω_crit over design/uncertainty coordinates. The `boundary` section read into typed
+/// specs; the run itself (root search of worst-case searches, fit, verification) is in
+/// boundary/boundary_study.h, one layer up, because it runs the inner worst-case search
+/// (search/worst_case.h). The inner search's set and optimiser come from the study's `search`
+/// section (the worstcase study's format); the boundary fixes the spin magnitude and the
+/// coordinates in it, so what the search section leaves searched (at least the spin direction)
+/// is the uncertainty the worst case is taken over.
+///
+///   "boundary": {
+///     "coordinates": {"misalignment_mm": {"min": 0, "max": 15, "points": 4}, ...},
+///     "design": "grid" | "sobol" | "lhs",  "points": N (sobol/lhs),
+///     "spin_deg_s": {"initial_lower", "initial_upper", "min", "max", "tolerance",
+///                    "max_evaluations", "expand_factor"},
+///     "stop_margin": ε, "stop_at_first_saturation": true,
+///     "fit": {"model": "polynomial" | "tracking_plus_misalignment", "degree", "loss",
+///             "loss_scale_deg_s", "cv_folds"},
+///     "verification": {"points", "inside_factor", "outside_factor"},
+///     "reference": {"label", "spin_deg_s"}        (drawn on the acceptable-area plots)
+///   }
+/// Coordinates: scalar campaign parameters other than the spin magnitude (inertia_ratio,
+/// misalignment_mm, R_wheel, R_thrust), each with min < max (the fit scales them to [−1, 1]).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/sampling.h"
+#include "boundary/root_finder.h"
+#include "boundary/surface_fit.h"
+#include "study/search_spec.h"
+#include "study/simulation_spec.h"
+#include "study/study_reader.h"
+
+namespace tumbledock::study {
+
+struct BoundaryCoordinate {
+  std::string name;   ///< a scalar campaign parameter (its unit in the name)
+  double min = 0.0;
+  double max = 1.0;   ///< > min
+  long points = 3;    ///< grid points (grid design)
+};
+
+enum class BoundaryDesign { kGrid, kSobol, kLatinHypercube };
+const char* ToString(BoundaryDesign design);
+
+struct BoundaryFitSpec {
+  boundary::SurfaceModelKind model = boundary::SurfaceModelKind::kPolynomial;
+  int degree = 2;                                  ///< polynomial total degree
+  boundary::LossKind loss = boundary::LossKind::kSquared;
+  double loss_scale = 1.0;                         ///< robust loss scale [deg/s]
+  int cv_folds = 4;                                ///< 0: no cross-validation
+};
+
+struct BoundaryVerificationSpec {
+  long points = 6;              ///< coordinates drawn (Philox) in the box; 2 runs each
+  double inside_factor = 0.97;  ///< spin = factor·ω_fit, expected not to saturate
+  double outside_factor = 1.03; ///< expected to saturate
+};
+
+struct BoundarySpec {
+  std::vector<BoundaryCoordinate> coordinates;
+  BoundaryDesign design = BoundaryDesign::kGrid;
+  long points = 0;                      ///< boundary points planned (grid: product of sizes)
+  boundary::RootSettings spin;          ///< along the spin magnitude [deg/s]
+  double stop_margin = 0.05;            ///< runs stop above H_max·(1 + ε)
+  bool stop_at_first_saturation = true; ///< the inner search ends at its first saturating run
+  BoundaryFitSpec fit;
+  BoundaryVerificationSpec verification;
+  double wheel_momentum_max = 1.0;      ///< H_max of the study [N·m·s]
+  std::string reference_label;          ///< optional reference spin on the plots
+  std::optional<double> reference_spin_deg_s;
+  /// The fit model spec (coordinates, constants from the base simulation).
+  boundary::SurfaceModelSpec SurfaceModel(const SimulationSpec& base) const;
+  /// Coordinate values of every boundary point (grid: last coordinate fastest; sobol/lhs: the
+  /// analysis sampler, uniform over each range, with the study seed).
+  std::vector<std::vector<double>> PointCoordinates(std::uint64_t seed) const;
+};
+
+/// The coordinate names a boundary study accepts.
+const std::vector<std::string>& BoundaryCoordinateNames();
+
+/// Reads /boundary of a boundary study (its `search` section read before, as `inner`); issues go
+/// to `reader`.
+BoundarySpec ReadBoundarySpec(StudyReader& reader, const SimulationSpec& base,
+                              const SearchSpec& inner);
+
+}  // namespace tumbledock::study
