@@ -135,11 +135,13 @@ void BM_ClosedLoopMaxRealPart(benchmark::State& state) {
     closed.push_back(c.A - G * r.P);
   }
   std::size_t i = 0;
-  const bool lapack = state.range(0) != 0;
+  const long method = state.range(0);
   for (auto _ : state) {
+    const Eigen::Matrix<double, 12, 12>& X = closed[i];
     benchmark::DoNotOptimize(
-        lapack ? tumbledock::riccati::internal::MaxRealEigenvalueLapack<12>(closed[i])
-               : tumbledock::riccati::internal::MaxRealEigenvalue<12>(closed[i]));
+        method == 0   ? tumbledock::riccati::internal::MaxRealEigenvalue<12>(X)
+        : method == 1 ? tumbledock::riccati::internal::MaxRealEigenvalueEigen<12>(X)
+                      : tumbledock::riccati::internal::MaxRealEigenvalueLapack<12>(X));
     i = (i + 1) % closed.size();
   }
 }
@@ -168,8 +170,10 @@ BENCHMARK(BM_SolveCareBlockDiagonal);
 BENCHMARK(BM_Sb02md)->Arg(1)->ArgName("scaled");
 BENCHMARK(BM_Sb02md)->Arg(0)->ArgName("scaled");
 BENCHMARK(BM_Sb02od);
-BENCHMARK(BM_ClosedLoopMaxRealPart)->Arg(0)->ArgName("eigen");
-BENCHMARK(BM_ClosedLoopMaxRealPart)->Arg(1)->ArgName("lapack");
+// 0: ours (spectral_abscissa.h), 1: Eigen RealSchur, 2: LAPACK dgehrd + dhseqr.
+BENCHMARK(BM_ClosedLoopMaxRealPart)->Arg(0)->ArgName("method");
+BENCHMARK(BM_ClosedLoopMaxRealPart)->Arg(1)->ArgName("method");
+BENCHMARK(BM_ClosedLoopMaxRealPart)->Arg(2)->ArgName("method");
 BENCHMARK(BM_RelativeResidual);
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "riccati/care.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "riccati/care_internal.h"
 
@@ -113,12 +114,22 @@ CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matri
         return result;
       }
       // The residual of the whole problem; the closed-loop spectrum is the union of the halves'.
-      internal::MatN<N> G;
-      internal::MatN<N> Q_sym;
-      internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym);
-      internal::MatN<N> A_closed;
-      const internal::Residuals residuals =
-          internal::ComputeResiduals<N>(A, G, Q_sym, result.P, A_closed);
+      // R(P) is block diagonal, so when both halves finished, the whole problem's term norms are
+      // the root sum of squares of theirs (exact); otherwise they are computed afresh.
+      if (first.status == CareStatus::kSuccess && second.status == CareStatus::kSuccess) {
+        const auto rss = [](double a, double b) { return std::sqrt(a * a + b * b); };
+        const CareTermNorms& a = first.term_norms;
+        const CareTermNorms& b = second.term_norms;
+        result.term_norms = {rss(a.residual, b.residual), rss(a.Q, b.Q), rss(a.PA, b.PA),
+                             rss(a.PGP, b.PGP)};
+      } else {
+        internal::MatN<N> G;
+        internal::MatN<N> Q_sym;
+        internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym);
+        internal::MatN<N> A_closed;
+        result.term_norms = internal::ComputeTermNorms<N>(A, G, Q_sym, result.P, A_closed);
+      }
+      const internal::Residuals residuals = internal::ResidualsFromNorms(result.term_norms);
       result.relative_residual = residuals.relative;
       result.normalized_residual = residuals.normalized;
       result.max_closed_loop_real_part =

@@ -87,6 +87,16 @@ struct CareOptions {
   int schur_refinement_steps = 1;
 };
 
+/// Frobenius norms of the CARE's terms at the returned P: R(P) = AᵀP + PA − PGP + Q. Both
+/// residual measures are made of them (CareOptions), and the halves of a block split combine
+/// exactly: the whole problem's norms are the root sum of squares of the halves'.
+struct CareTermNorms {
+  double residual = 0.0;  ///< ‖R(P)‖_F
+  double Q = 0.0;         ///< ‖Q‖_F
+  double PA = 0.0;        ///< ‖P·A‖_F
+  double PGP = 0.0;       ///< ‖P·G·P‖_F
+};
+
 template <int N>
 struct CareResult {
   Eigen::Matrix<double, N, N> P = Eigen::Matrix<double, N, N>::Zero();
@@ -95,6 +105,7 @@ struct CareResult {
   bool fell_back = false;                  ///< the fast path failed and Schur was used
   double relative_residual = 0.0;          ///< as defined in CareOptions
   double normalized_residual = 0.0;        ///< as defined in CareOptions
+  CareTermNorms term_norms;                ///< what both residuals are made of
   int iterations = 0;  ///< doubling iterations spent, also by a failed fast path (0: Schur only)
   double max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·R⁻¹·Bᵀ·P) [1/s]
   double doubling_shift = 0.0;             ///< γ used by the doubling method (0 otherwise) [1/s]

@@ -9,7 +9,7 @@
 /// and the doubling step (T = I + G_k·H_k, nonsingular since G_k, H_k ⪰ 0)
 ///     E_{k+1} = E_k·T⁻¹·E_k,  G_{k+1} = G_k + E_k·T⁻¹·G_k·E_kᵀ,  H_{k+1} = H_k + E_kᵀ·H_k·T⁻¹·E_k
 /// squares the transformed spectrum: ‖H_k − P‖ = O(ρ^(2^k)), ρ = max |μ| over the stable λ.
-/// Implementation: one LU of T, Y1 = T⁻¹E, Y2 = T⁻¹G (symmetric), then
+/// Implementation: one Gauss–Jordan elimination of T gives Y1 = T⁻¹E, Y2 = T⁻¹G (symmetric), then
 ///     E⁺ = E·Y1,  G⁺ = G + E·Y2·Eᵀ,  H⁺ = H + Eᵀ·(H·Y1).
 /// Stops when ‖H⁺ − H‖_F ≤ doubling_tolerance·‖H⁺‖_F, or when quadratic convergence predicts
 /// that the next change would be below it (saves the last, confirming iteration).
@@ -32,8 +32,10 @@
 namespace tumbledock::riccati {
 namespace {
 
-/// A_γ or V with a reciprocal condition estimate below this is treated as singular.
-constexpr double kMinShiftRcond = 1e-12;
+/// A_γ or V whose elimination pivot ratio min|u_kk|/max|u_kk| is below this is treated as
+/// singular (a cheap stand-in for a condition estimate: it is ≥ 1/cond₁ up to growth factors
+/// in practice; a bad transform is caught anyway by the final residual and Hurwitz checks).
+constexpr double kMinShiftPivotRatio = 1e-12;
 /// Shift retries (γ doubled each time) when A_γ or V is nearly singular.
 constexpr int kMaxShiftRetries = 3;
 /// Automatic γ is clipped to [kMinShiftFraction, 1]·‖H‖_F.
@@ -140,7 +142,8 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
   }
   const Mat I = Mat::Identity();
 
-  // Cayley transform.
+  // Cayley transform: one Gauss–Jordan elimination of A_γ with [G | I] gives A_γ⁻¹·G and A_γ⁻¹,
+  // one of V with [I | (A_γ⁻¹·G)ᵀ] gives V⁻¹ and G₀/2γ; Z = A_γ⁻ᵀ·Q and H₀ follow by products.
   double gamma = options.doubling_shift > 0.0 ? options.doubling_shift
                                               : AutomaticShift<N>(A, G, Q_sym);
   Mat E;
@@ -149,22 +152,29 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
   bool transformed = false;
   for (int attempt = 0; attempt <= kMaxShiftRetries && !transformed; ++attempt, gamma *= 2.0) {
     const Mat A_gamma = A - gamma * I;
-    const Eigen::PartialPivLU<Mat> lu_a(A_gamma);
-    if (!(lu_a.rcond() >= kMinShiftRcond)) continue;
-    Mat Z;  // A_γ⁻ᵀ·Q (a transposed solve must be assigned directly)
-    Z = lu_a.transpose().solve(Q_sym);
+    Eigen::Matrix<double, N, 2 * N> a_rhs;
+    a_rhs << G, I;
+    if (!(internal::GaussJordanSolveInPlace<N, 2 * N>(A_gamma, a_rhs) >= kMinShiftPivotRatio)) {
+      continue;
+    }
+    const Mat Y = a_rhs.template leftCols<N>();        // A_γ⁻¹·G
+    const Mat A_gamma_inv = a_rhs.template rightCols<N>();
+    Mat Z;                                              // A_γ⁻ᵀ·Q
+    Z.noalias() = A_gamma_inv.transpose().lazyProduct(Q_sym);
     Mat V = A_gamma;
-    V.noalias() += G * Z;
-    const Eigen::PartialPivLU<Mat> lu_v(V);
-    if (!(lu_v.rcond() >= kMinShiftRcond)) continue;
-    E = I + lu_v.solve(2.0 * gamma * I);
-    const Mat Y = lu_a.solve(G);                                      // A_γ⁻¹·G
-    const Mat G0 = 2.0 * gamma * lu_v.solve(Y.transpose());           // 2γ·V⁻¹·G·A_γ⁻ᵀ = G₀ᵀ
-    Mat H0;  // V⁻ᵀ·Q·A_γ⁻¹, then scaled by 2γ
-    H0 = lu_v.transpose().solve(Z.transpose());
-    H0 *= 2.0 * gamma;
+    V.noalias() += G.lazyProduct(Z);
+    Eigen::Matrix<double, N, 2 * N> v_rhs;
+    v_rhs << I, Y.transpose();
+    if (!(internal::GaussJordanSolveInPlace<N, 2 * N>(V, v_rhs) >= kMinShiftPivotRatio)) {
+      continue;
+    }
+    const Mat V_inv = v_rhs.template leftCols<N>();
+    E = I + 2.0 * gamma * V_inv;
+    const Mat G0 = 2.0 * gamma * v_rhs.template rightCols<N>();  // 2γ·V⁻¹·G·A_γ⁻ᵀ
+    Mat ZV;                                                        // (V⁻ᵀ·Q·A_γ⁻¹)ᵀ = Z·V⁻¹
+    ZV.noalias() = Z.lazyProduct(V_inv);
     Gk = 0.5 * (G0 + G0.transpose());
-    Hk = 0.5 * (H0 + H0.transpose());
+    Hk = gamma * (ZV + ZV.transpose());
     transformed = E.allFinite() && Gk.allFinite() && Hk.allFinite();
     if (transformed) result.doubling_shift = gamma;
   }
@@ -175,27 +185,34 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
   }
 
   // Doubling. The increments of G and H are symmetric in exact arithmetic; their symmetric
-  // parts are added, so G_k and H_k stay exactly symmetric. (Forming only a triangle with
-  // Eigen's triangular product was measured slower for fixed 12×12.)
+  // parts are added, so G_k and H_k stay exactly symmetric. Products are coefficient-based
+  // (lazyProduct: no operand packing, which dominates at n ≤ 12) and the two solves with T
+  // share one Gauss–Jordan elimination.
   const double divergence_norm = kDivergenceNorm * (1.0 + Q_sym.norm());
   bool converged = false;
   double previous_change = std::numeric_limits<double>::infinity();
+  Eigen::Matrix<double, N, 2 * N> y;  // [T⁻¹·E | T⁻¹·G]
   for (int k = 1; k <= options.max_doubling_iterations; ++k) {
     Mat T = I;
-    T.noalias() += Gk * Hk;
-    const Eigen::PartialPivLU<Mat> lu_t(T);
-    const Mat Y1 = lu_t.solve(E);   // T⁻¹·E
-    const Mat Y2 = lu_t.solve(Gk);  // T⁻¹·G (symmetric)
+    T.noalias() += Gk.lazyProduct(Hk);
+    y << E, Gk;
+    if (!(internal::GaussJordanSolveInPlace<N, 2 * N>(T, y) > 0.0)) {
+      result.status = CareStatus::kNotConverged;
+      result.detail = "doubling: I + G_k·H_k singular";
+      return result;
+    }
+    const auto Y1 = y.template leftCols<N>();   // T⁻¹·E
+    const auto Y2 = y.template rightCols<N>();  // T⁻¹·G (symmetric)
     Mat HY1;
-    HY1.noalias() = Hk * Y1;
+    HY1.noalias() = Hk.lazyProduct(Y1);
     Mat EY2;
-    EY2.noalias() = E * Y2;
+    EY2.noalias() = E.lazyProduct(Y2);
     Mat dH_full;
-    dH_full.noalias() = E.transpose() * HY1;
+    dH_full.noalias() = E.transpose().lazyProduct(HY1);
     Mat dG_full;
-    dG_full.noalias() = EY2 * E.transpose();
+    dG_full.noalias() = EY2.lazyProduct(E.transpose());
     Mat E_next;
-    E_next.noalias() = E * Y1;
+    E_next.noalias() = E.lazyProduct(Y1);
     E = E_next;
     const Mat dH = 0.5 * (dH_full + dH_full.transpose());
     Hk += dH;
@@ -211,11 +228,13 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
     }
     // Quadratic convergence: change_k ≈ c·μ^(2^k), so the next change is predicted as
     // change_k³ / change_{k−1}²; stop when it is below the tolerance too, once the
-    // quadratic regime is visible (change_k ≤ change_{k−1}^1.5) and the change is small.
+    // quadratic regime is visible (change_k ≤ change_{k−1}^1.5, squared: no pow) and the change
+    // is small.
     const double predicted_next =
         change * change * change / (previous_change * previous_change);
     if (change <= options.doubling_tolerance ||
-        (change <= kQuadraticRegimeChange && change <= std::pow(previous_change, 1.5) &&
+        (change <= kQuadraticRegimeChange &&
+         change * change <= previous_change * previous_change * previous_change &&
          predicted_next <= options.doubling_tolerance)) {
       converged = true;
       break;

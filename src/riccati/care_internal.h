@@ -14,6 +14,7 @@
 #include <lapacke.h>
 
 #include "riccati/care.h"
+#include "riccati/spectral_abscissa.h"
 
 namespace tumbledock::riccati::internal {
 
@@ -58,11 +59,50 @@ const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, 
   return nullptr;
 }
 
+/// X ← T⁻¹·X by Gauss–Jordan elimination with partial pivoting on the augmented row-major
+/// [T | X] (fixed size, full-row updates so every row operation is one vectorised loop).
+/// Why not Eigen's PartialPivLU::solve: for matrix right-hand sides it goes through the
+/// blocked dynamic-size triangular solver, ≈ 2× slower for n = 6 and 12 (measured; see
+/// docs/riccati.md). The pivots are those of LU with partial pivoting. Returns the pivot ratio
+/// min|u_kk| / max|u_kk|, a cheap conditioning indicator (0 when T is singular or a pivot
+/// is not finite; X is then unspecified).
+template <int N, int K>
+double GaussJordanSolveInPlace(const MatN<N>& T, Eigen::Matrix<double, N, K>& X) {
+  Eigen::Matrix<double, N, N + K, Eigen::RowMajor> g;
+  g.template leftCols<N>() = T;
+  g.template rightCols<K>() = X;
+  double min_pivot = std::numeric_limits<double>::infinity();
+  double max_pivot = 0.0;
+  for (int k = 0; k < N; ++k) {
+    int p = k;
+    double best = std::abs(g(k, k));
+    for (int i = k + 1; i < N; ++i) {
+      const double v = std::abs(g(i, k));
+      if (v > best) {
+        best = v;
+        p = i;
+      }
+    }
+    if (!(best > 0.0) || !std::isfinite(best)) return 0.0;
+    min_pivot = std::min(min_pivot, best);
+    max_pivot = std::max(max_pivot, best);
+    if (p != k) g.row(k).swap(g.row(p));
+    g.row(k) *= 1.0 / g(k, k);
+    for (int i = 0; i < N; ++i) {
+      if (i == k) continue;
+      const double l = g(i, k);
+      if (l != 0.0) g.row(i) -= l * g.row(k);
+    }
+  }
+  X = g.template rightCols<K>();
+  return min_pivot / max_pivot;
+}
+
 /// max Re λ(X) by Eigen's real Schur form without Schur vectors; a 2×2 diagonal block holds
-/// a complex pair whose real part is half its trace. For n = 12 ≈ 13 µs here, faster than
-/// LAPACK dgehrd + dhseqr (≈ 20 µs, MaxRealEigenvalueLapack, kept for comparison).
+/// a complex pair whose real part is half its trace. The reference for SpectralAbscissa and
+/// its fallback (≈ 12 µs for n = 12 here).
 template <int N>
-double MaxRealEigenvalue(const MatN<N>& X) {
+double MaxRealEigenvalueEigen(const MatN<N>& X) {
   if constexpr (N == 1) {
     return X(0, 0);
   } else {
@@ -84,9 +124,17 @@ double MaxRealEigenvalue(const MatN<N>& X) {
   }
 }
 
+/// max Re λ(X) of a closed loop: eigenvalues-only Hessenberg QR (spectral_abscissa.h), Eigen's
+/// real Schur form if that does not converge.
+template <int N>
+double MaxRealEigenvalue(const MatN<N>& X) {
+  const double fast = SpectralAbscissa<N>(X);
+  return std::isnan(fast) ? MaxRealEigenvalueEigen<N>(X) : fast;
+}
+
 /// max Re λ(X): LAPACK dgehrd (Hessenberg form) + dhseqr (JOB='E', COMPZ='N': eigenvalues
-/// only, small-matrix double-shift QR dlahqr), workspaces on the stack. Slower than Eigen's
-/// for n = 12 here (bench/riccati_bench.cpp); not used by the solvers.
+/// only, small-matrix double-shift QR dlahqr), workspaces on the stack. For comparison in
+/// bench/riccati_bench.cpp; not used by the solvers.
 template <int N>
 double MaxRealEigenvalueLapack(const MatN<N>& X) {
   if constexpr (N == 1) {
@@ -118,26 +166,37 @@ struct Residuals {
   double normalized = 0.0;  ///< ‖R(P)‖_F / (‖Q‖_F + 2‖PA‖_F + ‖PGP‖_F)
 };
 
+/// Both residual measures from the term norms (see CareOptions).
+inline Residuals ResidualsFromNorms(const CareTermNorms& n) {
+  const double terms = 2.0 * n.PA + n.PGP;
+  Residuals r;
+  r.relative = n.residual / std::max({n.Q, kResidualFloorFraction * terms,
+                                      std::numeric_limits<double>::min()});
+  r.normalized = n.residual / std::max(n.Q + terms, std::numeric_limits<double>::min());
+  return r;
+}
+
+/// The term norms of P; also returns A − G·P.
+template <int N>
+CareTermNorms ComputeTermNorms(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q,
+                               const MatN<N>& P, MatN<N>& A_closed) {
+  MatN<N> PA;
+  // lazyProduct: coefficient-based kernels; Eigen's GEMM path packs operands, which costs
+  // more than the product itself at these sizes.
+  PA.noalias() = P.lazyProduct(A);
+  MatN<N> GP;
+  GP.noalias() = G.lazyProduct(P);
+  MatN<N> PGP;
+  PGP.noalias() = P.lazyProduct(GP);
+  A_closed = A - GP;
+  const MatN<N> residual = PA.transpose() + PA - PGP + Q;
+  return CareTermNorms{residual.norm(), Q.norm(), PA.norm(), PGP.norm()};
+}
+
 template <int N>
 Residuals ComputeResiduals(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q,
                            const MatN<N>& P, MatN<N>& A_closed) {
-  MatN<N> PA;
-  PA.noalias() = P * A;
-  MatN<N> GP;
-  GP.noalias() = G * P;
-  MatN<N> PGP;
-  PGP.noalias() = P * GP;
-  A_closed = A - GP;
-  const MatN<N> residual = PA.transpose() + PA - PGP + Q;
-  const double residual_norm = residual.norm();
-  const double q_norm = Q.norm();
-  const double terms = 2.0 * PA.norm() + PGP.norm();
-  Residuals r;
-  r.relative = residual_norm / std::max({q_norm, kResidualFloorFraction * terms,
-                                         std::numeric_limits<double>::min()});
-  r.normalized =
-      residual_norm / std::max(q_norm + terms, std::numeric_limits<double>::min());
-  return r;
+  return ResidualsFromNorms(ComputeTermNorms<N>(A, G, Q, P, A_closed));
 }
 
 /// Relative residual of P as defined in CareOptions; also returns A − G·P.
@@ -159,7 +218,8 @@ template <int N>
 void FinishCare(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const CareOptions& options,
                 CareResult<N>& result) {
   MatN<N> A_closed;
-  const Residuals r = ComputeResiduals<N>(A, G, Q, result.P, A_closed);
+  result.term_norms = ComputeTermNorms<N>(A, G, Q, result.P, A_closed);
+  const Residuals r = ResidualsFromNorms(result.term_norms);
   result.relative_residual = r.relative;
   result.normalized_residual = r.normalized;
   result.max_closed_loop_real_part = MaxRealEigenvalue<N>(A_closed);

@@ -13,3 +13,6 @@ tumbledock_add_test(riccati_care_test
 tumbledock_add_test(riccati_care_slicot_test
   SOURCES care_slicot_test.cpp
   DEPS tumbledock::riccati tumbledock_riccati_test_support)
+tumbledock_add_test(riccati_care_kernels_test
+  SOURCES care_kernels_test.cpp
+  DEPS tumbledock::riccati tumbledock_riccati_test_support)

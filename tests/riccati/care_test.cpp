@@ -1,6 +1,7 @@
 /// Closed forms, invalid and unstabilisable inputs, block splitting and fallback of the CARE
 /// solvers (SLICOT comparisons are in care_slicot_test.cpp).
 #include "riccati/care.h"
+#include "riccati/care_internal.h"
 
 #include <chrono>
 #include <cmath>
@@ -274,6 +275,18 @@ TEST(CareBlockSplit, BlockDiagonalSdreProblemIsSplit) {
                                      c.R, split, schur.P);
     EXPECT_TRUE((split.P.topRightCorner<6, 6>().array() == 0.0).all());
     EXPECT_GT(split.iterations, 0);
+    // The reported residuals are combined from the halves' term norms (root sum of squares);
+    // they must equal the whole problem's evaluated directly on the 12×12 data. The block
+    // products are the same numbers (the off-diagonal terms are exact zeros), so only the
+    // summation order of the norms differs: 1e-12 relative is ≈ 4500 ε.
+    Eigen::Matrix<double, 12, 12> G;
+    Eigen::Matrix<double, 12, 12> Q_sym;
+    ASSERT_EQ((internal::PrepareCare<12, 6>(c.A, c.B, c.Q, c.R, G, Q_sym)), nullptr);
+    Eigen::Matrix<double, 12, 12> A_closed;
+    const internal::Residuals whole =
+        internal::ComputeResiduals<12>(c.A, G, Q_sym, split.P, A_closed);
+    EXPECT_NEAR(split.relative_residual, whole.relative, 1e-12 * whole.relative);
+    EXPECT_NEAR(split.normalized_residual, whole.normalized, 1e-12 * whole.normalized);
 
     CareOptions no_split;
     no_split.allow_block_split = false;

@@ -1,0 +1,177 @@
+// The small fixed-size kernels the CARE solvers are built on, against Eigen's general
+// decompositions (independent implementations): the eigenvalues-only spectral abscissa
+// (riccati/spectral_abscissa.h) and the Gauss–Jordan solver of the doubling iteration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdint>
+
+#include <Eigen/Dense>
+
+#include "riccati/care.h"
+#include "riccati/care_internal.h"
+#include "riccati/spectral_abscissa.h"
+#include "sdre_instances.h"
+
+namespace tumbledock::riccati {
+namespace {
+
+using testing::SplitMix64;
+
+template <int N>
+Eigen::Matrix<double, N, N> RandomMatrix(SplitMix64& rng, double amplitude = 1.0) {
+  Eigen::Matrix<double, N, N> X;
+  for (int j = 0; j < N; ++j) {
+    for (int i = 0; i < N; ++i) X(i, j) = rng.Uniform(-amplitude, amplitude);
+  }
+  return X;
+}
+
+/// max Re λ by Eigen's general eigensolver (complex eigenvalues, no Schur shortcut).
+template <int N>
+double ReferenceAbscissa(const Eigen::Matrix<double, N, N>& X) {
+  const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(X, /*computeEigenvectors=*/false);
+  return solver.eigenvalues().real().maxCoeff();
+}
+
+/// An orthogonal matrix from the QR factorisation of a random one (cond = 1, so similarity
+/// by it moves eigenvalues only by rounding).
+template <int N>
+Eigen::Matrix<double, N, N> RandomOrthogonal(SplitMix64& rng) {
+  const Eigen::HouseholderQR<Eigen::Matrix<double, N, N>> qr(RandomMatrix<N>(rng));
+  return qr.householderQ();
+}
+
+// Random dense matrices. Both methods are backward stable: |Δλ| ≲ c·n·ε·‖X‖·κ(λ); the largest
+// eigenvalue condition numbers of uniform random 6×6 and 12×12 matrices stay below ≈ 1e2, so
+// 1e-11·‖X‖_F (≈ 45 000 ε) leaves a margin of 10–100 over the expected error.
+template <int N>
+void CheckRandomDense(std::uint64_t seed) {
+  SplitMix64 rng(seed);
+  double worst = 0.0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const Eigen::Matrix<double, N, N> X = RandomMatrix<N>(rng, trial % 2 == 0 ? 1.0 : 1e3);
+    const double error = std::abs(internal::SpectralAbscissa<N>(X) - ReferenceAbscissa<N>(X));
+    worst = std::max(worst, error / X.norm());
+  }
+  EXPECT_LE(worst, 1e-11) << "n = " << N;
+}
+
+TEST(SpectralAbscissa, MatchesEigenSolverOnRandomDenseMatrices) {
+  CheckRandomDense<2>(11);
+  CheckRandomDense<3>(12);
+  CheckRandomDense<6>(13);
+  CheckRandomDense<12>(14);
+}
+
+// Known spectra: X = U·D·Uᵀ with U orthogonal and D block diagonal with 1×1 real eigenvalues
+// and 2×2 rotation-scaling blocks [a b; −b a] (eigenvalues a ± ib), including repeated real
+// parts and a double real eigenvalue (non-defective). The exact abscissa is known; the error
+// is rounding of a cond-1 similarity: ≤ 1e-13·‖X‖ (≈ 450 ε).
+TEST(SpectralAbscissa, RecoversKnownSpectraWithComplexPairsAndRepeats) {
+  SplitMix64 rng(21);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix<double, 12, 12> D = Eigen::Matrix<double, 12, 12>::Zero();
+    double exact = -std::numeric_limits<double>::infinity();
+    int i = 0;
+    while (i < 12) {
+      const double a = trial % 3 == 0 ? -0.5 : rng.Uniform(-2.0, 0.5);  // repeats when trial%3==0
+      if (i + 1 < 12 && rng.Uniform(0.0, 1.0) < 0.5) {
+        const double b = rng.Uniform(0.01, 3.0);
+        D.block<2, 2>(i, i) << a, b, -b, a;
+        i += 2;
+      } else {
+        D(i, i) = a;
+        i += 1;
+      }
+      exact = std::max(exact, a);
+    }
+    const Eigen::Matrix<double, 12, 12> U = RandomOrthogonal<12>(rng);
+    const Eigen::Matrix<double, 12, 12> X = U * D * U.transpose();
+    EXPECT_NEAR(internal::SpectralAbscissa<12>(X), exact, 1e-13 * X.norm()) << "trial " << trial;
+  }
+}
+
+TEST(SpectralAbscissa, StructuredSpecialCases) {
+  EXPECT_EQ(internal::SpectralAbscissa<1>(Eigen::Matrix<double, 1, 1>(-3.0)), -3.0);
+  EXPECT_EQ(internal::SpectralAbscissa<6>(Eigen::Matrix<double, 6, 6>::Zero()), 0.0);
+  Eigen::Matrix<double, 6, 6> diagonal = Eigen::Matrix<double, 6, 6>::Zero();
+  diagonal.diagonal() << -4, -1, -7, 2.5, -0.1, 0;
+  EXPECT_DOUBLE_EQ(internal::SpectralAbscissa<6>(diagonal), 2.5);
+  // Upper triangular: eigenvalues on the diagonal whatever is above it.
+  SplitMix64 rng(31);
+  Eigen::Matrix<double, 6, 6> upper = RandomMatrix<6>(rng).triangularView<Eigen::Upper>();
+  upper.diagonal() << -1, -2, -3, -0.25, -5, -6;
+  EXPECT_NEAR(internal::SpectralAbscissa<6>(upper), -0.25, 1e-14 * upper.norm());
+  // Pure rotation generators (eigenvalues ±iω, 0): abscissa 0, the Hurwitz boundary.
+  Eigen::Matrix<double, 3, 3> skew = testing::Skew(Eigen::Vector3d(0.3, -0.2, 0.9));
+  EXPECT_NEAR(internal::SpectralAbscissa<3>(skew), 0.0, 1e-15);
+  // A defective eigenvalue (6×6 Jordan block at −1): rounding perturbs it by ≈ ε^(1/6) ≈ 2e-3
+  // in the worst direction; its real part must still come out within that.
+  Eigen::Matrix<double, 6, 6> jordan = -Eigen::Matrix<double, 6, 6>::Identity();
+  jordan.diagonal<1>().setOnes();
+  EXPECT_NEAR(internal::SpectralAbscissa<6>(jordan), -1.0, 5e-3);
+}
+
+// The closed loops the SDRE loop actually sees (SDRE-shaped instances, Schur solution): the
+// abscissa decides "Hurwitz", so it must agree with Eigen's real Schur form to rounding
+// (these spectra are well separated: 1e-12 relative to ‖A − GP‖ is ≈ 4500 ε).
+TEST(SpectralAbscissa, AgreesWithRealSchurOnSdreClosedLoops) {
+  for (int i = 0; i < 100; ++i) {
+    const testing::CareInstance c = testing::MakeSdreInstance(20240611, i);
+    const CareResult<12> r = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
+    ASSERT_TRUE(r.ok()) << i;
+    const Eigen::Matrix<double, 12, 12> closed =
+        c.A - c.B * c.R.llt().solve(c.B.transpose()) * r.P;
+    const double ours = internal::SpectralAbscissa<12>(closed);
+    EXPECT_LT(ours, 0.0) << i;
+    EXPECT_NEAR(ours, internal::MaxRealEigenvalueEigen<12>(closed), 1e-12 * closed.norm()) << i;
+  }
+}
+
+// Gauss–Jordan with partial pivoting is backward stable in practice (growth factor small for
+// these matrices): the residual ‖T·X − Y‖ ≤ c·n·ε·‖T‖‖X‖; 1e-13 relative is ≈ 450 ε.
+template <int N, int K>
+void CheckGaussJordan(std::uint64_t seed) {
+  SplitMix64 rng(seed);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Matrix<double, N, N> T = RandomMatrix<N>(rng);
+    Eigen::Matrix<double, N, K> Y;
+    for (int j = 0; j < K; ++j) {
+      for (int i = 0; i < N; ++i) Y(i, j) = rng.Uniform(-1.0, 1.0);
+    }
+    Eigen::Matrix<double, N, K> X = Y;
+    const double pivot_ratio = internal::GaussJordanSolveInPlace<N, K>(T, X);
+    ASSERT_GT(pivot_ratio, 0.0);
+    EXPECT_LE(pivot_ratio, 1.0);
+    const double residual = (T * X - Y).norm() / (T.norm() * X.norm());
+    EXPECT_LE(residual, 1e-13) << "trial " << trial;
+    const Eigen::Matrix<double, N, K> reference = T.fullPivLu().solve(Y);
+    const double cond = T.norm() * T.inverse().norm();
+    EXPECT_LE((X - reference).norm() / reference.norm(), 1e-14 * cond) << "trial " << trial;
+  }
+}
+
+TEST(GaussJordanSolve, MatchesFullPivotLuAndHasSmallResidual) {
+  CheckGaussJordan<6, 12>(41);
+  CheckGaussJordan<12, 24>(42);
+}
+
+TEST(GaussJordanSolve, ReportsSingularAndNonFiniteMatrices) {
+  Eigen::Matrix<double, 6, 6> singular = Eigen::Matrix<double, 6, 6>::Identity();
+  singular(3, 3) = 0.0;
+  Eigen::Matrix<double, 6, 2> X = Eigen::Matrix<double, 6, 2>::Ones();
+  EXPECT_EQ((internal::GaussJordanSolveInPlace<6, 2>(singular, X)), 0.0);
+  Eigen::Matrix<double, 6, 6> nan = Eigen::Matrix<double, 6, 6>::Identity();
+  nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ((internal::GaussJordanSolveInPlace<6, 2>(nan, X)), 0.0);
+  // A nearly singular matrix gives a small pivot ratio (what the Cayley transform tests).
+  Eigen::Matrix<double, 6, 6> nearly = Eigen::Matrix<double, 6, 6>::Identity();
+  nearly(5, 5) = 1e-14;
+  X.setOnes();
+  EXPECT_LT((internal::GaussJordanSolveInPlace<6, 2>(nearly, X)), 1e-12);
+}
+
+}  // namespace
+}  // namespace tumbledock::riccati
