@@ -308,6 +308,7 @@ int RunSizing(const study::Study& s, const std::string& dir, const RunOptions& o
               {"required_wheel_torque", z.required_wheel_torque},
               {"recommended_wheel_torque", z.recommended_wheel_torque},
               {"margin", s.search.sizing.margin},
+              {"required_set_by", z.set_by_random_sample ? "random_sample" : "search"},
               {"physical_lower_bound", z.lower_bound},
               {"worst", WorstJson(z.worst)},
               {"random", RandomJson(z.worst)},

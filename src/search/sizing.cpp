@@ -34,12 +34,22 @@ SizingResult SizeWheel(const study::SimulationSpec& base, const UncertainSet& se
   SizingResult r;
   r.worst = FindWorstCase(base, set, settings, seed, threads, progress);
   r.simulations += r.worst.evaluations + static_cast<long>(r.worst.search.random.size());
-  r.required_wheel_momentum = r.worst.peak_demanded_wheel_momentum;
-  r.required_wheel_torque = r.worst.worst.peak_wheel_torque;
+  // A wheel must cover every point seen: when the random comparison found a larger demand than
+  // the search, that point sets the requirement (and is the one verified).
+  std::vector<double> x_worst = r.worst.x;
+  PointOutcome worst = r.worst.worst;
+  if (r.worst.random_worst &&
+      r.worst.random_worst->peak_demanded_wheel_momentum > worst.peak_demanded_wheel_momentum) {
+    worst = *r.worst.random_worst;
+    x_worst = r.worst.search.random_best_x;
+    r.set_by_random_sample = true;
+  }
+  r.required_wheel_momentum = worst.peak_demanded_wheel_momentum;
+  r.required_wheel_torque = worst.peak_wheel_torque;
   r.recommended_wheel_momentum = sizing.margin * r.required_wheel_momentum;
   r.recommended_wheel_torque = sizing.margin * r.required_wheel_torque;
   r.lower_bound = PhysicalLowerBound(base.plant.chaser.inertia_C, LargestSpin(base, set) * kDegToRad);
-  r.verification = SimulateWithWheel(base, set, r.worst.x, r.recommended_wheel_momentum,
+  r.verification = SimulateWithWheel(base, set, x_worst, r.recommended_wheel_momentum,
                                      r.recommended_wheel_torque,
                                      settings.assumed_misalignment_follows_true);
   ++r.simulations;

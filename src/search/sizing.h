@@ -6,7 +6,8 @@
 /// point's demanded peak (envelope lifted) exceeds H, so the required capacity is the worst-case
 /// demanded peak, H_req = max_x peak(x), and the required torque is the peak wheel torque of that
 /// worst case (with the chaser's own torque limit, if any, kept). Recommended = margin × required.
-/// Verification: the worst point re-simulated with the recommended wheel (envelope ON) must
+/// When the random comparison found a larger demand than the search, that point sets the
+/// requirement (a wheel must cover every point seen). Verification: the worst point re-simulated with the recommended wheel (envelope ON) must
 /// capture and not saturate. The table repeats the search with the largest debris spin set to
 /// each value of spin_max_deg_s (warm-started from the previous row) beside the physical lower
 /// bound λ_max(I_C)·ω_max (MODEL.md).
@@ -33,6 +34,8 @@ struct SizingResult {
   double recommended_wheel_torque = 0.0;    ///< [N·m]
   double lower_bound = 0.0;                 ///< at the set's largest spin [N·m·s]
   WorstCaseResult worst;
+  /// The random comparison's largest demand exceeded the search's and set the requirement.
+  bool set_by_random_sample = false;
   sim::RunMetrics verification;             ///< the worst point with the recommended wheel
   bool verified = false;                    ///< captured and not saturated
   std::vector<SizingRow> table;
