@@ -24,12 +24,13 @@
 ///      E_{k+1} = E_k (I + G_k H_k)⁻¹ E_k,
 ///      G_{k+1} = G_k + E_k (I + G_k H_k)⁻¹ G_k E_kᵀ,
 ///      H_{k+1} = H_k + E_kᵀ H_k (I + G_k H_k)⁻¹ E_k  →  P (quadratically),
-///    all fixed-size Eigen (LU with partial pivoting), no LAPACK, no allocation.
+///    all fixed-size Eigen (Gauss–Jordan with partial pivoting, coefficient-based products),
+///    no LAPACK, no allocation.
 ///  * Block split: exactly block-diagonal (A, B, Q, R) with leading blocks n/2 × m/2 are
 ///    solved as two independent CAREs (recursively), P = diag(P1, P2).
 /// Diagnostics for every solve: relative residual (see CareOptions::residual_tolerance) and
-/// max Re λ(A − G·P) of the returned P (Eigen's real Schur form of the n×n closed loop,
-/// eigenvalues only).
+/// max Re λ(A − G·P) of the returned P (eigenvalues-only Hessenberg QR of the n×n closed
+/// loop, spectral_abscissa.h).
 /// Thread safety: all functions are reentrant (no static state).
 #include <Eigen/Dense>
 
