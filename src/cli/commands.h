@@ -12,7 +12,7 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitInvalidInput = 2;
 
 /// The study `tumbledock run` runs when none is given (the README's main job).
-inline constexpr const char kDefaultStudy[] = "studies/paper-nominal.json";
+inline constexpr const char kDefaultStudy[] = "studies/feasibility-paper-debris.json";
 
 struct RunOptions {
   std::string study_path;

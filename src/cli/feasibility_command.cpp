@@ -6,9 +6,11 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 #include "core/error.h"
 #include "feasibility/requirements.h"
+#include "report/html_report.h"
 #include "report/report_writer.h"
 #include "study/json_io.h"
 
@@ -44,7 +46,27 @@ std::vector<Part> Parts(const study::Study& s) {
        "Monte Carlo over the uncertainty (the campaign section), actuator limits lifted: the "
        "spread of the demands and the cases that set them.",
        p.montecarlo, true, {"campaign"}},
+      {"worstcase", "worstcase",
+       "NLopt worst-case search over the search section's uncertain set, limits lifted: the "
+       "largest demanded wheel momentum found and the point that demands it.",
+       p.worstcase, true, {"search"}},
+      {"boundary", "boundary",
+       "The critical debris spin at which the worst case first saturates H_max, over the boundary "
+       "section's coordinates (H_max kept: the boundary is where it is reached).",
+       p.boundary, false, {"search", "boundary"}},
+      {"sizing", "sizing",
+       "The smallest wheel (momentum and torque) whose worst case captures without saturating, "
+       "with the search section's margin, verified by re-simulation with that wheel.",
+       p.sizing, true, {"search"}},
   };
+}
+
+/// The section a part cannot run without ("" when it has all it needs).
+std::string MissingSection(const study::Study& s, const Part& part) {
+  for (const std::string& section : part.sections) {
+    if (!s.resolved.contains(section)) return section;
+  }
+  return "";
 }
 
 json ReadReport(const std::string& dir) {
@@ -100,6 +122,56 @@ json SimulationSummary(const json& r) {
               {"delta_v_m_s", r["delta_v"]}};
 }
 
+double NaN() { return std::numeric_limits<double>::quiet_NaN(); }
+
+json WorstCaseSummary(const json& r) {
+  const json& w = r["worst"];
+  return json{{"worst_peak_demanded_wheel_momentum_Nms", w["peak_demanded_wheel_momentum"]},
+              {"worst_peak_wheel_torque_Nm", w["peak_wheel_torque"]},
+              {"worst_captured", w["captured"]},
+              {"worst_capture_time_s", w["capture_time"]},
+              {"worst_status", w["status"]},
+              {"worst_parameters", w["parameters"]},
+              {"evaluations", r["evaluations"]},
+              {"stop_reason", r["stop_reason"]},
+              {"physical_lower_bound_Nms", r.value("physical_lower_bound", json())}};
+}
+
+json SizingSummary(const json& r) {
+  return json{{"required_wheel_momentum_Nms", r["required_wheel_momentum"]},
+              {"recommended_wheel_momentum_Nms", r["recommended_wheel_momentum"]},
+              {"required_wheel_torque_Nm", r["required_wheel_torque"]},
+              {"recommended_wheel_torque_Nm", r["recommended_wheel_torque"]},
+              {"sizing_margin", r["margin"]},
+              {"physical_lower_bound_Nms", r["physical_lower_bound"]},
+              {"verified_with_recommended_wheel", r["verification"]["verified"]},
+              {"evaluations", r["evaluations"]}};
+}
+
+json BoundarySummary(const json& r) {
+  const json& b = r["boundary"];
+  json out{{"points_with_root", b["points_with_root"]},
+           {"censored_points", b["censored_points"]},
+           {"physical_bound_deg_s", b["physical_bound_deg_s"]},
+           {"fit_status", r["fit"].value("status", std::string(""))},
+           {"verification_correct_fraction", r["verification"].value("correct_fraction", json())},
+           {"simulations", r.value("simulations", json())}};
+  json crit = json::array();
+  for (const json& p : r["points"]) {
+    if (p["omega_crit"].is_number()) crit.push_back(p["omega_crit"]);
+  }
+  if (!crit.empty()) {
+    double lo = crit[0].get<double>(), hi = lo;
+    for (const json& c : crit) {
+      lo = std::min(lo, c.get<double>());
+      hi = std::max(hi, c.get<double>());
+    }
+    out["omega_crit_min_deg_s"] = lo;
+    out["omega_crit_max_deg_s"] = hi;
+  }
+  return out;
+}
+
 json CampaignSummary(const json& r) {
   const json& sm = r["summary"];
   json out{{"cases", sm["planned_cases"]},
@@ -126,6 +198,23 @@ json PartStudyJson(const study::Study& s, const std::string& part, const std::st
   for (const std::string& section : ComposedSections()) {
     if (std::find(keep.begin(), keep.end(), section) == keep.end()) doc.erase(section);
   }
+  // A resolved optional without a value is null there ("absent"); the part reads it as absent.
+  if (doc.contains("search")) {
+    for (auto it = doc["search"].begin(); it != doc["search"].end();) {
+      it = it.value().is_null() ? doc["search"].erase(it) : std::next(it);
+    }
+  }
+  // Only the sizing part reads the sizing settings of the shared search section.
+  if (kind != "sizing" && doc.contains("search")) doc["search"].erase("sizing");
+  // The boundary fixes the spin magnitude and its coordinates at each point: the rest of the set
+  // is what its inner worst case is taken over (study.cpp reads it the same way).
+  if (kind == "boundary" && doc.contains("search") && doc["search"].contains("uncertain")) {
+    json& uncertain = doc["search"]["uncertain"];
+    uncertain.erase("debris_spin_deg_s");
+    for (auto it = doc["boundary"]["coordinates"].begin(); it != doc["boundary"]["coordinates"].end(); ++it) {
+      uncertain.erase(it.key());
+    }
+  }
   if (lift_limits) {
     doc["actuators"]["wheel_momentum_max_Nms"] = nullptr;
     doc["actuators"]["wheel_torque_max_Nm"] = nullptr;
@@ -145,9 +234,11 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
   for (const Part& part : list) {
     ++index;
     json entry{{"kind", part.kind}, {"directory", part.name}, {"description", part.description}};
-    if (!part.enabled) {
+    const std::string missing = MissingSection(s, part);
+    if (!part.enabled || !missing.empty()) {
       entry["status"] = "skipped";
-      entry["message"] = "disabled in /feasibility/parts";
+      entry["message"] = !part.enabled ? "disabled in /feasibility/parts"
+                                       : "the study has no " + missing + " section";
       parts[part.name] = entry;
       continue;
     }
@@ -163,8 +254,20 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
       RunOptions o = options;
       o.out_dir = part_dir;
       o.resume = false;
+      fs::remove(fs::path(part_dir) / "report.json");  // a stale one must not pass for this run's
       const int code = RunStudy(sub, s.file, part_dir, o);
-      if (code != kExitSuccess) throw std::runtime_error("exit code " + std::to_string(code));
+      // A part may finish with a negative finding and exit 1 (sizing whose recommended wheel is
+      // not verified): its report still holds the numbers. Without a report it failed.
+      if (code != kExitSuccess && !fs::exists(fs::path(part_dir) / "report.json")) {
+        throw std::runtime_error("exit code " + std::to_string(code) + " and no report.json");
+      }
+      if (code != kExitSuccess) {
+        entry["message"] = "the part exited with " + std::to_string(code) +
+                           " (a negative finding; see its report.json)";
+        if (!fs::exists(fs::path(part_dir) / report::kHtmlReportFile)) {
+          WriteHumanReport(part_dir, true);
+        }
+      }
       const json report = ReadReport(part_dir);
       const json& r = report["result"];
       entry["files"] = json::object();
@@ -184,6 +287,23 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
           ++simulations;
         }
         entry["summary"] = CampaignSummary(r);
+      } else if (part.kind == "worstcase" || part.kind == "sizing") {
+        // The worst point's demands (search/worst_case.h: envelope lifted; thrust and delta-v
+        // are not part of a search point's outcome, the nominal and Monte Carlo parts give them).
+        const json& w = r["worst"];
+        const std::string label = part.name + " worst point";
+        table[0].Observe(w.value("peak_demanded_wheel_momentum", NaN()), label);
+        table[1].Observe(w.value("peak_wheel_torque", NaN()), label);
+        if (w.value("captured", false)) {
+          table[3].Observe(w["capture_time"].get<double>(), label);
+        } else {
+          table[3].ObserveUnbounded(label, "did not capture (" + w.value("status", std::string("?")) + ")");
+        }
+        entry["summary"] = part.kind == "worstcase" ? WorstCaseSummary(r) : SizingSummary(r);
+        simulations += r.value("simulations", r.value("evaluations", 0L));
+      } else if (part.kind == "boundary") {
+        entry["summary"] = BoundarySummary(r);
+        simulations += r.value("simulations", 0L);
       }
       entry["status"] = "ran";
     } catch (const std::exception& e) {
@@ -199,7 +319,17 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
   }
 
   const double m = s.feasibility.margin_required;
-  const feasibility::Assessment assessment = feasibility::Assess(table, m);
+  feasibility::Assessment assessment = feasibility::Assess(table, m);
+  if (parts.contains("sizing") && parts["sizing"]["status"] == "ran") {
+    // What wheel would do: the answer an analyst wants next to a verdict on the wheels.
+    const json& z = parts["sizing"]["summary"];
+    std::ostringstream w;
+    w << "; sizing recommends H_max = " << z["recommended_wheel_momentum_Nms"].get<double>()
+      << " N·m·s and " << z["recommended_wheel_torque_Nm"].get<double>() << " N·m per wheel ("
+      << (z["verified_with_recommended_wheel"].get<bool>() ? "verified" : "NOT verified")
+      << " by re-simulating the worst case)";
+    assessment.reason += w.str();
+  }
   json requirements = json::array();
   for (const feasibility::Requirement& r : table) requirements.push_back(r.ToJson(m));
   const json result{{"verdict", feasibility::ToString(assessment.verdict)},

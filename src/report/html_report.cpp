@@ -95,8 +95,8 @@ std::string UnitOf(const std::string& key, const json& units) {
 }
 
 /// Rows "a / b / c | value | unit" for the scalars (and short vectors) of an object.
-void FlattenRows(const json& object, const std::string& prefix, const json& units, int depth,
-                 std::vector<std::string>* rows) {
+void FlattenRows(const json& object, const std::string& prefix, const json& units,
+                 const std::string& inherited_unit, int depth, std::vector<std::string>* rows) {
   constexpr std::size_t kMaxRows = 120;  // a table longer than this is no longer read
   for (auto it = object.begin(); it != object.end() && rows->size() < kMaxRows; ++it) {
     const std::string& key = it.key();
@@ -106,20 +106,29 @@ void FlattenRows(const json& object, const std::string& prefix, const json& unit
     const bool short_vector =
         v.is_array() && v.size() <= 4 &&
         std::all_of(v.begin(), v.end(), [](const json& e) { return e.is_number(); });
+    // A child without a unit of its own takes its parent's (quantiles of a peak); correlations
+    // and counts are dimensionless whatever their keys say.
+    const bool dimensionless = key.rfind("correlation", 0) == 0 || key == "status_counts";
+    const std::string own = UnitOf(key, units);
+    const std::string unit = dimensionless ? "-" : !inherited_unit.empty() ? inherited_unit : own;
     if (v.is_object()) {
-      if (depth < 4) FlattenRows(v, label, v.contains("units") ? v["units"] : units, depth + 1, rows);
+      if (depth < 4) {
+        FlattenRows(v, label, v.contains("units") ? v["units"] : units,
+                    dimensionless ? "-" : (own.empty() ? inherited_unit : own), depth + 1, rows);
+      }
     } else if (v.is_primitive() || short_vector) {
       if (v.is_string() && v.get<std::string>().empty()) continue;
       const std::string css = v.is_number() ? " class=\"num\"" : "";
       rows->push_back("<tr><td>" + HtmlEscape(label) + "</td><td" + css + ">" + Esc(v) +
-                      "</td><td>" + HtmlEscape(UnitOf(key, units)) + "</td></tr>");
+                      "</td><td>" + HtmlEscape(v.is_number() || short_vector ? unit : "") +
+                      "</td></tr>");
     }
   }
 }
 
 std::string NumbersTable(const json& object) {
   std::vector<std::string> rows;
-  FlattenRows(object, "", object.contains("units") ? object["units"] : json(), 0, &rows);
+  FlattenRows(object, "", object.contains("units") ? object["units"] : json(), "", 0, &rows);
   if (rows.empty()) return "";
   std::string html = "<table><tr><th>quantity</th><th>value</th><th>unit</th></tr>";
   for (const std::string& r : rows) html += r;
@@ -331,13 +340,22 @@ std::string RenderHtmlReport(const json& report, const std::string& directory) {
 
   // Key numbers: the parts of a composite report one by one, else the result itself.
   if (result.contains("parts") && result["parts"].is_object()) {
+    // The order a reader follows (JSON objects are sorted): nominal first, sizing last.
+    std::vector<std::string> order = {"nominal", "montecarlo", "worstcase", "boundary", "sizing"};
     for (auto it = result["parts"].begin(); it != result["parts"].end(); ++it) {
-      const json& part = it.value();
-      html += "<h2>Part: " + HtmlEscape(it.key()) + "</h2>\n";
+      if (std::find(order.begin(), order.end(), it.key()) == order.end()) order.push_back(it.key());
+    }
+    for (const std::string& name : order) {
+      if (!result["parts"].contains(name)) continue;
+      const json& part = result["parts"][name];
+      html += "<h2>Part: " + HtmlEscape(name) + "</h2>\n";
+      if (part.contains("status") && part["status"] != "ran") {
+        html += "<p><b>" + Esc(part["status"]) + "</b>: " + Esc(part.value("message", json(""))) + "</p>\n";
+      }
       if (part.contains("description")) html += "<p>" + Esc(part["description"]) + "</p>\n";
       if (part.contains("summary")) html += NumbersTable(part["summary"]);
       const std::string sub = part.value("directory", std::string(""));
-      html += Figures(part.value("files", json::object()), directory, sub, it.key());
+      html += Figures(part.value("files", json::object()), directory, sub, name);
     }
   } else {
     html += "<h2>Key numbers</h2>\n" + NumbersTable(result);
