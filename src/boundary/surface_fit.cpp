@@ -97,7 +97,7 @@ struct ModelData {
   int Count() const {
     return spec.kind == SurfaceModelKind::kPolynomial
                ? static_cast<int>(monomials.size())
-               : 2 + 2 * static_cast<int>(others.size());
+               : 3 + 2 * static_cast<int>(others.size());
   }
 
   template <typename T>
@@ -119,19 +119,25 @@ struct ModelData {
     T b = theta[1];
     for (std::size_t j = 0; j < others.size(); ++j) {
       const double zj = zh[static_cast<std::size_t>(others[j])];
-      a += theta[2 + 2 * j] * zj;
-      b += theta[3 + 2 * j] * zj;
+      a += theta[3 + 2 * j] * zj;
+      b += theta[4 + 2 * j] * zj;
     }
     const double d_mm = spec.misalignment_coordinate >= 0
                             ? z[static_cast<std::size_t>(spec.misalignment_coordinate)]
                             : spec.fixed_misalignment_mm;
-    const double H = spec.wheel_momentum_max;
+    // What the approach impulse's torque leaves of H_max (c·d: the impulse m·Δv acting d off the
+    // centre of mass, independent of the spin); nothing left: saturated at any spin.
+    const T H = spec.wheel_momentum_max - theta[2] * d_mm;
+    if (!(H > T(0.0))) {
+      *omega_deg_s = T(0.0);
+      return true;
+    }
     const T aI = a * spec.chaser_inertia;
     const T disc = aI * aI + 4.0 * H * d_mm * b;
     if (!(disc > T(0.0))) return false;
     const T den = aI + sqrt(disc);
     if (!(den > T(0.0))) return false;
-    *omega_deg_s = (2.0 * H * kRadToDeg) / den;
+    *omega_deg_s = (2.0 * kRadToDeg) * H / den;
     return true;
   }
 };
@@ -248,7 +254,7 @@ std::vector<std::string> SurfaceModelSpec::CoefficientNames() const {
     }
     return names;
   }
-  names = {"a0", "b0"};
+  names = {"a0", "b0", "c0"};
   for (int j : m.others) {
     names.push_back("a_" + coordinates[static_cast<std::size_t>(j)].name);
     names.push_back("b_" + coordinates[static_cast<std::size_t>(j)].name);

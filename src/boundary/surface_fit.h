@@ -9,12 +9,14 @@
 ///    momentum ≈ a·I·ω (a chaser that ends up turning with the debris stores |I_C·w_DI|, a ≥ 1
 ///    covers the acquisition overshoot) plus the misalignment's secular load ≈ b·d·ω² (the
 ///    centripetal thrust ∝ ω² acting d off the centre of mass over an approach of fixed length).
-///    H(ω) = a·I·ω + b·d·ω² = H_max gives
-///         ω_crit = 2·H_max / (a·I + √((a·I)² + 4·b·d·H_max))   [rad/s, reported in deg/s]
-///    (the cancellation-free root; d = 0 gives the bound H_max/(a·I)). a = a₀ + Σ_j a_j·ẑ_j and
+///    The approach itself loads the wheels by c·d whatever the spin (the impulse m·Δv that cancels
+///    the initial relative velocity acts d off the centre of mass: |d × m·Δv| ≤ d·100 N·s here).
+///    H(ω) = c·d + a·I·ω + b·d·ω² = H_max gives, with H' = H_max − c·d,
+///         ω_crit = 2·H' / (a·I + √((a·I)² + 4·b·d·H'))   [rad/s, reported in deg/s]
+///    (the cancellation-free root; d = 0 gives the bound H_max/(a·I); H' ≤ 0 gives 0). a = a₀ + Σ_j a_j·ẑ_j and
 ///    b = b₀ + Σ_j b_j·ẑ_j over the coordinates other than the misalignment (d in mm, from its
-///    coordinate, or fixed). Coefficients: a₀, b₀ [N·m·s/(mm·(rad/s)²)], then a_j, b_j per other
-///    coordinate.
+///    coordinate, or fixed). Coefficients: a₀, b₀ [N·m·s/(mm·(rad/s)²)], c₀ [N·m·s/mm], then a_j,
+///    b_j per other coordinate.
 /// Residuals r_i = ω_model(z_i) − ω_i in the data's unit (deg/s), with an optional robust loss
 /// (Huber or Cauchy, scale δ in that unit). Covariance: ceres::Covariance (J^T J)⁻¹ at the
 /// solution, scaled by the residual variance s² = Σ r_i² / (n − P) (the noise level is not known a

@@ -134,9 +134,10 @@ TEST(SurfaceFit, CrossValidationDetectsUnderfitting) {
 }
 
 double TruePhysical(const std::vector<double>& z) {
-  // a = 1.1 + 0.05ẑ_R, b = 3 + 0.4ẑ_R (N·m·s per mm per (rad/s)²), H = 1, I = 2.2.
+  // a = 1.1 + 0.05ẑ_R, b = 3 + 0.4ẑ_R (N·m·s per mm per (rad/s)²), c = 0.04 N·m·s/mm,
+  // H_max = 1, I = 2.2.
   const double r = 2 * (z[1] - 120.0) / 80.0 - 1;
-  const double a = 1.1 + 0.05 * r, b = 3.0 + 0.4 * r, d = z[0], H = 1.0, I = 2.2;
+  const double a = 1.1 + 0.05 * r, b = 3.0 + 0.4 * r, d = z[0], H = 1.0 - 0.04 * d, I = 2.2;
   return 2 * H / (a * I + std::sqrt(a * a * I * I + 4 * b * d * H)) * 180.0 / M_PI;
 }
 
@@ -153,8 +154,9 @@ SurfaceModelSpec Physical() {
 TEST(SurfaceFit, PhysicalModelRecoversItsCoefficients) {
   const SurfaceModelSpec m = Physical();
   const std::vector<std::string> names = m.CoefficientNames();
-  ASSERT_EQ(names, (std::vector<std::string>{"a0", "b0", "a_R_wheel", "b_R_wheel"}));
-  const Eigen::Vector4d truth(1.1, 3.0, 0.05, 0.4);
+  ASSERT_EQ(names, (std::vector<std::string>{"a0", "b0", "c0", "a_R_wheel", "b_R_wheel"}));
+  Eigen::VectorXd truth(5);
+  truth << 1.1, 3.0, 0.04, 0.05, 0.4;
   {
     Noise noise(3);
     std::vector<std::vector<double>> z;
@@ -177,7 +179,7 @@ TEST(SurfaceFit, PhysicalModelRecoversItsCoefficients) {
     Sample(noise, 30, 0.1, &z, &w, TruePhysical);
     const SurfaceFit fit = FitSurface(m, z, w);
     ASSERT_TRUE(fit.covariance.has_value());
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 5; ++k) {
       outside += std::abs(fit.coefficients[k] - truth[k]) > 3.5 * std::sqrt((*fit.covariance)(k, k));
     }
   }
