@@ -13,7 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-/// Spherical debris, H_max = 1 N·m·s, misalignment 0..8 mm along the spin-independent
+/// Spherical debris, H_max = 1 N·m·s, misalignment 0..4 mm (above ≈ 6 mm the approach impulse alone saturates) along the
 /// default direction; the inner search takes the worst spin direction. 150 s covers the
 /// attitude acquisition (the tracking peak) and part of the misalignment's secular load; the
 /// boundary is that of this shorter mission, which is all the test needs.
@@ -29,7 +29,7 @@ json SmallStudy() {
                     "random_comparison": false}
     },
     "boundary": {
-      "coordinates": {"misalignment_mm": {"min": 0, "max": 8, "points": 4}},
+      "coordinates": {"misalignment_mm": {"min": 0, "max": 4, "points": 4}},
       "spin_deg_s": {"initial_lower": 8, "initial_upper": 26, "min": 0, "max": 60,
                      "tolerance": 0.05, "max_evaluations": 20},
       "fit": {"model": "tracking_plus_misalignment", "cv_folds": 0},
