@@ -319,7 +319,8 @@ int RunSizing(const study::Study& s, const std::string& dir, const RunOptions& o
                 {"saturated", v.saturated},
                 {"peak_wheel_momentum", v.peak_wheel_momentum},
                 {"peak_wheel_torque", v.peak_wheel_torque},
-                {"verified", z.verified}}},
+                {"verified", z.verified},
+                {"worst_case_captures", z.worst_case_captures}}},
               {"table", table},
               {"stop_reason", z.worst.stop_reason},
               {"evaluations", z.simulations},
@@ -329,7 +330,11 @@ int RunSizing(const study::Study& s, const std::string& dir, const RunOptions& o
   summary << "required H_max " << z.required_wheel_momentum << " N·m·s (lower bound "
           << z.lower_bound << "), recommended " << z.recommended_wheel_momentum
           << " N·m·s and " << z.recommended_wheel_torque << " N·m; verification "
-          << (z.verified ? "captured without saturation" : "FAILED") << "; " << z.simulations
+          << (z.verified ? "no saturation" : "FAILED (saturates)")
+          << (z.worst_case_captures ? ", worst case captures"
+                                    : ", worst case does NOT capture within the time limit "
+                                      "whatever the wheel")
+          << "; " << z.simulations
           << " simulations in " << z.wall_time << " s";
   Finish(s, dir, provenance, result, options.quiet, summary.str());
   return z.verified ? kExitSuccess : kExitFailure;

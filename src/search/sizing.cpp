@@ -53,7 +53,14 @@ SizingResult SizeWheel(const study::SimulationSpec& base, const UncertainSet& se
                                      r.recommended_wheel_torque,
                                      settings.assumed_misalignment_follows_true);
   ++r.simulations;
-  r.verified = r.verification.captured && !r.verification.saturated;
+  // The wheel's job is not to saturate (the check). Capture within the time limit is a
+  // property of the approach (controller, thrust, spin), not of the wheel: when the worst point
+  // does not capture even with the envelope lifted, no wheel makes it capture, and the report
+  // says so (worst_case_captures) instead of failing the sizing.
+  r.verified = !r.verification.saturated &&
+               r.verification.status != sim::RunStatus::kRiccatiFailure &&
+               r.verification.status != sim::RunStatus::kDiverged;
+  r.worst_case_captures = worst.captured;
 
   // The table: the same search with the largest spin at each value.
   const SearchParameter* spin = set.Find("debris_spin_deg_s");

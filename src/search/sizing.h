@@ -37,7 +37,8 @@ struct SizingResult {
   /// The random comparison's largest demand exceeded the search's and set the requirement.
   bool set_by_random_sample = false;
   sim::RunMetrics verification;             ///< the worst point with the recommended wheel
-  bool verified = false;                    ///< captured and not saturated
+  bool verified = false;                    ///< re-simulated without saturation or failure
+  bool worst_case_captures = false;         ///< the worst point captures (envelope lifted)
   std::vector<SizingRow> table;
   long simulations = 0;                     ///< searches + verification
   double wall_time = 0.0;                   ///< [s]

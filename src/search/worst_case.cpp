@@ -1,6 +1,7 @@
 #include "search/worst_case.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -176,6 +177,8 @@ WorstCaseResult FindWorstCase(const study::SimulationSpec& base, const Uncertain
     v.failed = IsFailure(p.status);
     v.value = std::isfinite(p.peak_demanded_wheel_momentum) ? p.peak_demanded_wheel_momentum
                                                             : kFailedRunObjective;
+    if (p.runaway) v.value = RunawayObjective(p.peak_demanded_wheel_momentum, p.end_time,
+                                              base.settings.duration);
     v.detail = p.ToJson();
     if (settings.stop_at_first_saturation && p.saturated) {
       v.stop = true;
@@ -215,6 +218,11 @@ WorstCaseResult FindWorstCase(const study::SimulationSpec& base, const Uncertain
     }
   }
   return r;
+}
+
+double RunawayObjective(double cap, double time_at_cap, double duration) {
+  const double early = duration > 0.0 ? std::clamp(1.0 - time_at_cap / duration, 0.0, 1.0) : 0.0;
+  return cap * (1.0 + early);
 }
 
 double PhysicalLowerBound(const Matrix3d& I_C, double spin) {

@@ -27,7 +27,11 @@
 /// grows without bound, 1e40 N·m·s and beyond, until the state overflows). Such a value says
 /// nothing beyond "far above any wheel", and it would swamp the search. So every run stops once
 /// the demand exceeds the runaway cap (runaway_factor × H_max, or runaway_wheel_momentum), is
-/// recorded as `runaway` and scores the cap: the objective is min(peak demand, cap).
+/// recorded as `runaway` with peak demand = the cap. A flat cap would make every runaway point
+/// equally bad (measured: half of the paper's spherical set runs away, and the search then only
+/// ties with random sampling), so a runaway point scores cap·(2 − t_cap/T) (RunawayObjective):
+/// continuous with the non-runaway values (≤ cap) at t_cap = T, and the sooner the closed loop
+/// runs away, the worse — the worst case is the fastest runaway.
 /// Failure policy: a run that ends in a Riccati failure or divergence is recorded with its
 /// status and scores its peak |h_w| reached before the failure when finite, else 0 (documented
 /// value kFailedRunObjective); the search continues.
@@ -115,6 +119,10 @@ PointOutcome EvaluatePoint(const study::SimulationSpec& base, const UncertainSet
 WorstCaseResult FindWorstCase(const study::SimulationSpec& base, const UncertainSet& set,
                               const WorstCaseSettings& settings, std::uint64_t seed, int threads,
                               const Progress& progress = {});
+
+/// Objective of a runaway point: cap·(1 + (1 − t_cap/T)) for the time t_cap it reached the cap
+/// in a run of duration T [N·m·s] (see above).
+double RunawayObjective(double cap, double time_at_cap, double duration);
 
 /// The physical lower bound of the worst case (MODEL.md): a chaser that ends rotating with the
 /// debris holds |h_w| ≈ |I_C·w_DI|; over all spin directions its largest value is

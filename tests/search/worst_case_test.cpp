@@ -137,13 +137,34 @@ TEST(Sizing, RecommendedWheelDoesNotSaturateAndASmallerOneDoes) {
   EXPECT_NEAR(z.recommended_wheel_momentum, 1.2 * z.required_wheel_momentum, 1e-12);
   // The verification is an independent run with the envelope ON.
   EXPECT_FALSE(z.verification.saturated);
-  EXPECT_EQ(z.verified, z.verification.captured && !z.verification.saturated);
+  EXPECT_TRUE(z.verified);
+  // With the recommended wheel the run is the envelope-lifted worst run itself (the envelope is
+  // never touched), so it captures exactly when the worst case does.
+  EXPECT_EQ(z.verification.captured, z.worst_case_captures);
   EXPECT_LE(z.verification.peak_wheel_momentum, z.required_wheel_momentum * (1 + 1e-9));
   // 10% below the requirement the same worst point must saturate (the sizing is tight).
   const sim::RunMetrics small = SimulateWithWheel(
       s.simulation, set, z.worst.x, 0.9 * z.required_wheel_momentum,
       1.2 * z.required_wheel_torque, true);
   EXPECT_TRUE(small.saturated);
+}
+
+}  // namespace
+}  // namespace tumbledock::search
+
+namespace tumbledock::search {
+namespace {
+
+// A runaway point scores above every non-runaway one (≤ cap), continuously at t_cap = T, and
+// the sooner the run reaches the cap the larger its score (closed-form values).
+TEST(RunawayObjective, RanksFasterRunawayAsWorseAndJoinsTheCapContinuously) {
+  const double cap = 10.0;
+  const double duration = 600.0;
+  EXPECT_DOUBLE_EQ(RunawayObjective(cap, duration, duration), cap);
+  EXPECT_DOUBLE_EQ(RunawayObjective(cap, 0.0, duration), 2.0 * cap);
+  EXPECT_DOUBLE_EQ(RunawayObjective(cap, 150.0, duration), 17.5);
+  EXPECT_GT(RunawayObjective(cap, 100.0, duration), RunawayObjective(cap, 200.0, duration));
+  EXPECT_DOUBLE_EQ(RunawayObjective(cap, 700.0, duration), cap);  // clamped, never below cap
 }
 
 }  // namespace
