@@ -56,6 +56,9 @@ void CheckModel(const SurfaceModelSpec& m) {
                                   std::to_string(m.degree));
     }
     if (m.degree > 12) throw std::invalid_argument("surface fit: polynomial degree above 12");
+    if (!m.max_exponents.empty() && m.max_exponents.size() != m.coordinates.size()) {
+      throw std::invalid_argument("surface fit: one exponent cap per coordinate needed");
+    }
   } else {
     const int D = static_cast<int>(m.coordinates.size());
     if (m.misalignment_coordinate >= D) {
@@ -77,7 +80,13 @@ struct ModelData {
     CheckModel(s);
     const int D = static_cast<int>(s.coordinates.size());
     if (s.kind == SurfaceModelKind::kPolynomial) {
-      monomials = Monomials(D, s.degree);
+      for (const std::vector<int>& e : Monomials(D, s.degree)) {
+        bool within = true;
+        for (std::size_t j = 0; j < s.max_exponents.size(); ++j) {
+          within = within && (s.max_exponents[j] < 0 || e[j] <= s.max_exponents[j]);
+        }
+        if (within) monomials.push_back(e);
+      }
     } else {
       for (int j = 0; j < D; ++j) {
         if (j != s.misalignment_coordinate) others.push_back(j);
@@ -248,7 +257,10 @@ std::vector<std::string> SurfaceModelSpec::CoefficientNames() const {
         if (e[j] == 0) continue;
         if (!name.empty()) name += "*";
         name += coordinates[j].name;
-        if (e[j] > 1) name += "^" + std::to_string(e[j]);
+        if (e[j] > 1) {
+          name += '^';  // appended piecewise: GCC 12's -Wrestrict misfires on "^" + string
+          name += std::to_string(e[j]);
+        }
       }
       names.push_back(name.empty() ? "1" : name);
     }
