@@ -12,8 +12,8 @@ unset object
 set arrow from graph 0, first 26.04353614 to graph 1, first 26.04353614 nohead dt 2 lw 2 lc rgb 'red'
 plot 'boundary_points.dat' using 1:3 with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points (root search)', \
   'slice_inertia_ratio.dat' using 1:2 with lines lw 2 title 'fit, misalignment_mm = 0' noenhanced, \
-  'slice_inertia_ratio.dat' using 1:3 with lines lw 2 title 'fit, misalignment_mm = 2.5' noenhanced, \
-  'slice_inertia_ratio.dat' using 1:4 with lines lw 2 title 'fit, misalignment_mm = 5' noenhanced, \
+  'slice_inertia_ratio.dat' using 1:3 with lines lw 2 title 'fit, misalignment_mm = 2.25' noenhanced, \
+  'slice_inertia_ratio.dat' using 1:4 with lines lw 2 title 'fit, misalignment_mm = 4.5' noenhanced, \
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = 26.04 deg/s'
 
 set output 'acceptable_inertia_ratio.png'
@@ -26,8 +26,8 @@ set yrange [0.5:3]
 set xrange [0:*]
 plot 'acceptable_inertia_ratio.dat' using 1:2 with filledcurves closed fs transparent solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)', \
   'slice_inertia_ratio.dat' using 2:1 with lines lw 2 title 'fit, misalignment_mm = 0' noenhanced, \
-  'slice_inertia_ratio.dat' using 3:1 with lines lw 2 title 'fit, misalignment_mm = 2.5' noenhanced, \
-  'slice_inertia_ratio.dat' using 4:1 with lines lw 2 title 'fit, misalignment_mm = 5' noenhanced, \
+  'slice_inertia_ratio.dat' using 3:1 with lines lw 2 title 'fit, misalignment_mm = 2.25' noenhanced, \
+  'slice_inertia_ratio.dat' using 4:1 with lines lw 2 title 'fit, misalignment_mm = 4.5' noenhanced, \
   'boundary_points.dat' using 3:1 with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points', \
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'physical bound H_{max}/λ_{max}(I_C)'
 set autoscale
@@ -51,7 +51,7 @@ set xlabel 'debris spin |w_{DI}| [deg/s]'
 set ylabel 'misalignment_mm' noenhanced
 unset arrow
 set arrow from first 26.04353614, graph 0 to first 26.04353614, graph 1 nohead dt 2 lw 2 lc rgb 'red'
-set yrange [0:5]
+set yrange [0:4.5]
 set xrange [0:*]
 plot 'acceptable_misalignment_mm.dat' using 1:2 with filledcurves closed fs transparent solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)', \
   'slice_misalignment_mm.dat' using 2:1 with lines lw 2 title 'fit, inertia_ratio = 0.5' noenhanced, \

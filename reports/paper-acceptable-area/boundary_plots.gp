@@ -12,8 +12,8 @@ unset object
 set arrow from graph 0, first 26.04353614 to graph 1, first 26.04353614 nohead dt 2 lw 2 lc rgb 'red'
 plot 'boundary_points.dat' using 1:3 with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points (root search)', \
   'slice_R_wheel.dat' using 1:2 with lines lw 2 title 'fit, misalignment_mm = 0' noenhanced, \
-  'slice_R_wheel.dat' using 1:3 with lines lw 2 title 'fit, misalignment_mm = 7.5' noenhanced, \
-  'slice_R_wheel.dat' using 1:4 with lines lw 2 title 'fit, misalignment_mm = 15' noenhanced, \
+  'slice_R_wheel.dat' using 1:3 with lines lw 2 title 'fit, misalignment_mm = 4.5' noenhanced, \
+  'slice_R_wheel.dat' using 1:4 with lines lw 2 title 'fit, misalignment_mm = 9' noenhanced, \
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = 26.04 deg/s'
 
 set output 'acceptable_R_wheel.png'
@@ -27,8 +27,8 @@ set yrange [120:200]
 set xrange [0:*]
 plot 'acceptable_R_wheel.dat' using 1:2 with filledcurves closed fs transparent solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)', \
   'slice_R_wheel.dat' using 2:1 with lines lw 2 title 'fit, misalignment_mm = 0' noenhanced, \
-  'slice_R_wheel.dat' using 3:1 with lines lw 2 title 'fit, misalignment_mm = 7.5' noenhanced, \
-  'slice_R_wheel.dat' using 4:1 with lines lw 2 title 'fit, misalignment_mm = 15' noenhanced, \
+  'slice_R_wheel.dat' using 3:1 with lines lw 2 title 'fit, misalignment_mm = 4.5' noenhanced, \
+  'slice_R_wheel.dat' using 4:1 with lines lw 2 title 'fit, misalignment_mm = 9' noenhanced, \
   'boundary_points.dat' using 3:1 with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points', \
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'physical bound H_{max}/λ_{max}(I_C)', \
   NaN with lines dt 4 lw 2 lc rgb 'blue' title 'paper Fig. 9: 23.9 deg/s' noenhanced
@@ -54,7 +54,7 @@ set ylabel 'misalignment_mm' noenhanced
 unset arrow
 set arrow from first 26.04353614, graph 0 to first 26.04353614, graph 1 nohead dt 2 lw 2 lc rgb 'red'
 set arrow from first 23.9, graph 0 to first 23.9, graph 1 nohead dt 4 lw 2 lc rgb 'blue'
-set yrange [0:15]
+set yrange [0:9]
 set xrange [0:*]
 plot 'acceptable_misalignment_mm.dat' using 1:2 with filledcurves closed fs transparent solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)', \
   'slice_misalignment_mm.dat' using 2:1 with lines lw 2 title 'fit, R_wheel = 120' noenhanced, \

@@ -34,8 +34,18 @@ json FitJson(const study::BoundarySpec& b, const BoundaryRun& run) {
   json f = {{"model", ToString(b.fit.model)},
             {"loss", ToString(b.fit.loss)},
             {"loss_scale_deg_s", b.fit.loss_scale},
+            {"exclude_below_deg_s", b.fit.exclude_below_deg_s},
             {"message", run.fit_message}};
-  if (b.fit.model == SurfaceModelKind::kPolynomial) f["degree"] = b.fit.degree;
+  if (b.fit.model == SurfaceModelKind::kPolynomial) {
+    f["degree"] = b.fit.degree;
+    if (!b.fit.max_exponents.empty()) {
+      json caps = json::object();
+      for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
+        if (b.fit.max_exponents[j] >= 0) caps[b.coordinates[j].name] = b.fit.max_exponents[j];
+      }
+      f["degrees"] = caps;
+    }
+  }
   if (!run.fit) {
     f.update({{"status", "not_fitted"}, {"coefficient_names", json::array()},
               {"coefficients", json::array()}, {"covariance", nullptr},
@@ -87,8 +97,11 @@ std::string Num(double x) {
 
 /// ω_fit at z with coordinate j set to x, coordinate `slice` (≠ j) at t ∈ [0, 1] of its range,
 /// the others at their middle.
-double SliceValue(const study::BoundarySpec& b, const SurfaceFit& fit, std::size_t j, double x,
+/// The fit along coordinate j at x, the slice coordinate at fraction t of its range, the others at
+/// their middle; NaN outside the fitted points' box (the fit is not drawn as an extrapolation).
+double SliceValue(const study::BoundarySpec& b, const BoundaryRun& run, std::size_t j, double x,
                   int slice, double t) {
+  const SurfaceFit& fit = *run.fit;
   std::vector<double> z;
   for (std::size_t k = 0; k < b.coordinates.size(); ++k) {
     const study::BoundaryCoordinate& c = b.coordinates[k];
@@ -96,6 +109,7 @@ double SliceValue(const study::BoundarySpec& b, const SurfaceFit& fit, std::size
                        : static_cast<int>(k) == slice ? c.min + t * (c.max - c.min)
                                                        : 0.5 * (c.min + c.max));
   }
+  if (!run.InFitBox(z)) return std::numeric_limits<double>::quiet_NaN();
   return PredictSurface(fit.model, fit.coefficients, z);
 }
 
@@ -118,6 +132,7 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
               {"message", p.error.empty() ? p.root.message : p.error},
               {"spin_evaluations", p.root.evaluations},
               {"simulations", p.simulations},
+              {"fitted", p.HasRoot() && p.root.root >= b.fit.exclude_below_deg_s},
               {"history", history}};
     if (p.HasRoot()) {
       o["bracket_deg_s"] = {p.root.lower, p.root.upper};
@@ -155,6 +170,9 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
   json verification = {{"points", b.verification.points},
                        {"inside_factor", b.verification.inside_factor},
                        {"outside_factor", b.verification.outside_factor},
+                       {"min_spin_deg_s", b.verification.min_spin_deg_s},
+                       {"candidates_drawn", run.verification_drawn},
+                       {"skipped_low_spin", run.verification_skipped_low_spin},
                        {"runs", ran},
                        {"correct", correct},
                        {"correct_fraction", ran > 0 ? json(static_cast<double>(correct) / ran)
@@ -235,7 +253,7 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
         const double x = c.min + (c.max - c.min) * k / (m - 1.0);
         sl << Num(x);
         for (int q = 0; q < (other >= 0 ? slices : 1); ++q) {
-          const double w = SliceValue(b, *run.fit, j, x, other, slice_t[q]);
+          const double w = SliceValue(b, run, j, x, other, slice_t[q]);
           sl << " " << (std::isfinite(w) ? Num(w) : "NaN");
         }
         sl << "\n";
@@ -284,17 +302,22 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
     if (run.fit) {
       // The conservative area: below the smallest slice value, as a closed polygon.
       std::ostringstream poly;
-      poly << "# spin [deg/s], " << c.name << ": acceptable for every slice\n0 " << Num(c.min) << "\n";
+      poly << "# spin [deg/s], " << c.name << ": acceptable for every slice (inside the fitted "
+              "points' box)\n0 " << Num(c.min) << "\n";
+      double x_last = c.min;
       const int m = 101;
       for (int k = 0; k < m; ++k) {
         const double x = c.min + (c.max - c.min) * k / (m - 1.0);
         double w = std::numeric_limits<double>::infinity();
         for (int q = 0; q < (other >= 0 ? slices : 1); ++q) {
-          w = std::min(w, SliceValue(b, *run.fit, j, x, other, slice_t[q]));
+          w = std::min(w, SliceValue(b, run, j, x, other, slice_t[q]));
         }
-        if (std::isfinite(w)) poly << Num(std::max(0.0, w)) << " " << Num(x) << "\n";
+        if (std::isfinite(w)) {
+          poly << Num(std::max(0.0, w)) << " " << Num(x) << "\n";
+          x_last = x;
+        }
       }
-      poly << "0 " << Num(c.max) << "\n";
+      poly << "0 " << Num(x_last) << "\n";
       write("acceptable_" + c.name + ".dat", poly.str());
       gp << "'acceptable_" << c.name << ".dat' using 1:2 with filledcurves closed fs transparent "
          << "solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)'";
@@ -328,7 +351,8 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
         for (std::size_t q = 0; q < D; ++q) {
           z.push_back(q == 0 ? x : q == 1 ? y : 0.5 * (b.coordinates[q].min + b.coordinates[q].max));
         }
-        const double w = PredictSurface(run.fit->model, run.fit->coefficients, z);
+        const double w = run.InFitBox(z) ? PredictSurface(run.fit->model, run.fit->coefficients, z)
+                                         : std::numeric_limits<double>::quiet_NaN();
         grid << Num(x) << " " << Num(y) << " " << (std::isfinite(w) ? Num(w) : "NaN") << "\n";
       }
       grid << "\n";

@@ -1,5 +1,6 @@
 #include "boundary/boundary_study.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -21,6 +22,16 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }
 
 }  // namespace
+
+bool BoundaryRun::InFitBox(const std::vector<double>& z) const {
+  if (fit_box_min.size() != z.size()) return false;
+  for (std::size_t j = 0; j < z.size(); ++j) {
+    // A relative slack so that a box edge (a grid value) counts as inside.
+    const double slack = 1e-9 * (1.0 + std::abs(fit_box_max[j] - fit_box_min[j]));
+    if (z[j] < fit_box_min[j] - slack || z[j] > fit_box_max[j] + slack) return false;
+  }
+  return true;
+}
 
 SpinEvaluation WorstCaseAtSpin(const study::Study& s, const std::vector<double>& z,
                                double spin_deg_s) {
@@ -103,9 +114,11 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
   // 2. Fit over the points with a root (censored and failed points are excluded and counted).
   std::vector<std::vector<double>> z;
   std::vector<double> omega;
-  long censored = 0, failed = 0;
+  long censored = 0, failed = 0, below_branch = 0;
   for (const BoundaryPoint& p : run.points) {
-    if (p.HasRoot()) {
+    if (p.HasRoot() && p.root.root < b.fit.exclude_below_deg_s) {
+      ++below_branch;
+    } else if (p.HasRoot()) {
       z.push_back(p.coordinates);
       omega.push_back(p.root.root);
     } else if (p.error.empty() && p.root.status != RootStatus::kNonFinite) {
@@ -122,6 +135,11 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
   fs.seed = s.seed;
   run.fit_message = std::to_string(z.size()) + " points with a root; " + std::to_string(censored) +
                     " censored and " + std::to_string(failed) + " failed points excluded";
+  if (b.fit.exclude_below_deg_s > 0.0) {
+    run.fit_message += "; " + std::to_string(below_branch) + " points with omega_crit below " +
+                       std::to_string(b.fit.exclude_below_deg_s) +
+                       " deg/s (exclude_below_deg_s) reported but not fitted";
+  }
   if (static_cast<int>(z.size()) < model.CoefficientCount()) {
     run.fit_message += "; too few to determine " + std::to_string(model.CoefficientCount()) +
                        " coefficients: no fit";
@@ -132,6 +150,15 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
       run.fit_message += std::string("; fit failed: ") + e.what();
     }
   }
+  if (run.fit) {
+    run.fit_box_min = run.fit_box_max = z.front();
+    for (const std::vector<double>& zi : z) {
+      for (std::size_t j = 0; j < zi.size(); ++j) {
+        run.fit_box_min[j] = std::min(run.fit_box_min[j], zi[j]);
+        run.fit_box_max[j] = std::max(run.fit_box_max[j], zi[j]);
+      }
+    }
+  }
   if (!options.quiet) std::cerr << s.name << ": fit: " << run.fit_message << "\n";
 
   // 3. Verification on both sides of the fitted surface.
@@ -139,14 +166,26 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
   if (!run.fit) {
     run.verification_message = "no fit: nothing to verify";
   } else if (nv > 0) {
-    for (long v = 0; v < nv; ++v) {
+    // Where the check means something: inside the box spanned by the points the surface was
+    // fitted to (no extrapolation into censored corners), and where the fitted spin is at least
+    // min_spin (a ±3% band narrower than the points' root tolerance tests the root finder, not the
+    // surface). Candidates are drawn by Philox (seed, v) until nv are accepted or 50·nv were tried.
+    const std::vector<double>& lo = run.fit_box_min;
+    const std::vector<double>& hi = run.fit_box_max;
+    long drawn = 0, accepted = 0, low_spin = 0;
+    for (long v = 0; accepted < nv && v < 50 * nv; ++v, ++drawn) {
       std::vector<double> zv;
       for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
         const double u = analysis::PhiloxUniform(s.seed, static_cast<std::uint64_t>(v),
                                                  static_cast<std::uint32_t>(j), kVerificationStream);
-        zv.push_back(b.coordinates[j].min + u * (b.coordinates[j].max - b.coordinates[j].min));
+        zv.push_back(lo[j] + u * (hi[j] - lo[j]));
       }
       const double w = PredictSurface(model, run.fit->coefficients, zv);
+      if (!std::isfinite(w) || w < std::max(b.verification.min_spin_deg_s, 1e-9)) {
+        ++low_spin;
+        continue;
+      }
+      ++accepted;
       for (int side = 0; side < 2; ++side) {
         VerificationCase c;
         c.index = v;
@@ -157,6 +196,17 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
         run.verification.push_back(c);
       }
     }
+    run.verification_drawn = drawn;
+    run.verification_skipped_low_spin = low_spin;
+    std::string box;
+    for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
+      box += (j ? ", " : "") + b.coordinates[j].name + " in [" + std::to_string(lo[j]) + ", " +
+             std::to_string(hi[j]) + "]";
+    }
+    run.verification_message = std::to_string(drawn) + " candidates drawn in the fitted points' box (" +
+                               box + "); " + std::to_string(low_spin) +
+                               " skipped (fitted spin undefined or below min_spin_deg_s = " +
+                               std::to_string(b.verification.min_spin_deg_s) + "); ";
     const std::vector<std::string> verrors = RunTasks(
         static_cast<long>(run.verification.size()), options.threads, [&](long k) {
           VerificationCase& c = run.verification[static_cast<std::size_t>(k)];
@@ -177,8 +227,8 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
         correct += c.correct;
       }
     }
-    run.verification_message = std::to_string(correct) + " of " + std::to_string(ran) +
-                               " verification runs classified correctly";
+    run.verification_message += std::to_string(correct) + " of " + std::to_string(ran) +
+                                " verification runs classified correctly";
     if (!options.quiet) std::cerr << s.name << ": verification: " << run.verification_message << "\n";
   } else {
     run.verification_message = "no verification points requested";

@@ -12,7 +12,8 @@
 /// A point with no sign change in the spin range is censored (status below_range / above_range),
 /// reported, and left out of the fit.
 ///
-/// Verification: `points` coordinates z_v drawn by Philox (seed, v) uniformly in the box; at
+/// Verification: `points` coordinates z_v drawn by Philox (seed, v) uniformly in the box spanned by
+/// the fitted points, skipping (and counting) those whose fitted spin is below min_spin_deg_s; at
 /// ω_in = inside_factor·ω_fit(z_v) the worst case must not saturate, at ω_out =
 /// outside_factor·ω_fit(z_v) it must; correct_fraction = correct / cases run.
 ///
@@ -65,8 +66,14 @@ struct BoundaryRun {
   std::vector<BoundaryPoint> points;
   std::optional<SurfaceFit> fit;
   std::string fit_message;      ///< why there is no fit, or what was excluded
+  /// The box spanned by the fitted points (per coordinate): where the surface is an interpolation.
+  /// Verification draws inside it; the figures draw the fit only inside it.
+  std::vector<double> fit_box_min, fit_box_max;
+  bool InFitBox(const std::vector<double>& z) const;
   std::vector<VerificationCase> verification;
   std::string verification_message;
+  long verification_drawn = 0;             ///< candidate coordinates drawn
+  long verification_skipped_low_spin = 0;  ///< of them, fitted spin undefined or < min_spin
   long simulations = 0;
   double wall_time = 0.0;       ///< [s]
   double physical_bound_deg_s = 0.0;  ///< H_max/λ_max(I_C) [deg/s]

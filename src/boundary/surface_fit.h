@@ -4,7 +4,8 @@
 ///
 /// Models (θ the coefficients, ẑ_j = 2·(z_j − min_j)/(max_j − min_j) − 1 ∈ [−1, 1]):
 ///  - polynomial, total degree p: ω(z) = Σ_{|α| ≤ p} θ_α·Π_j ẑ_j^{α_j}, C(D + p, p) coefficients
-///    (monomials in graded lexicographic order, the constant first);
+///    (monomials in graded lexicographic order, the constant first), optionally with a cap on each
+///    coordinate's exponent (max_exponents);
 ///  - tracking_plus_misalignment (physics, see docs/boundary.md): the wheels hold the tracking
 ///    momentum ≈ a·I·ω (a chaser that ends up turning with the debris stores |I_C·w_DI|, a ≥ 1
 ///    covers the acquisition overshoot) plus the misalignment's secular load ≈ b·d·ω² (the
@@ -45,6 +46,10 @@ struct CoordinateRange {
 struct SurfaceModelSpec {
   SurfaceModelKind kind = SurfaceModelKind::kPolynomial;
   int degree = 2;                         ///< polynomial: total degree (≥ 0)
+  /// polynomial: per-coordinate cap on the exponent (empty, or −1 for a coordinate: only the total
+  /// degree limits it). E.g. degree 7 with caps {6, 1}: degree 6 in the misalignment, linear in R̃
+  /// (a boundary that drops steeply in one coordinate and barely moves in the other).
+  std::vector<int> max_exponents;
   std::vector<CoordinateRange> coordinates;
   // tracking_plus_misalignment:
   int misalignment_coordinate = -1;       ///< index of d [mm] in z; −1: d fixed

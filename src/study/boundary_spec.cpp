@@ -53,6 +53,7 @@ boundary::SurfaceModelSpec BoundarySpec::SurfaceModel(const SimulationSpec& base
   boundary::SurfaceModelSpec m;
   m.kind = fit.model;
   m.degree = fit.degree;
+  m.max_exponents = fit.max_exponents;
   for (std::size_t j = 0; j < coordinates.size(); ++j) {
     m.coordinates.push_back({coordinates[j].name, coordinates[j].min, coordinates[j].max});
     if (coordinates[j].name == "misalignment_mm") m.misalignment_coordinate = static_cast<int>(j);
@@ -198,6 +199,29 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
   if (b.fit.model != boundary::SurfaceModelKind::kPolynomial && r.Has("/boundary/fit/degree")) {
     r.AddIssue("/boundary/fit/degree", "only the polynomial model has a degree");
   }
+  if (r.Has("/boundary/fit/degrees")) {
+    if (b.fit.model != boundary::SurfaceModelKind::kPolynomial) {
+      r.AddIssue("/boundary/fit/degrees", "only the polynomial model has degrees");
+    }
+    b.fit.max_exponents.assign(b.coordinates.size(), -1);
+    for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
+      const std::string at = "/boundary/fit/degrees/" + b.coordinates[j].name;
+      if (r.Has(at)) {
+        b.fit.max_exponents[j] =
+            static_cast<int>(r.Integer(at, 0, Bounds{0.0, std::nullopt, 12.0}));
+      }
+    }
+    const json& degrees = section.at("fit").at("degrees");
+    for (auto it = degrees.begin(); degrees.is_object() && it != degrees.end(); ++it) {
+      const std::string key = it.key();
+      if (std::none_of(b.coordinates.begin(), b.coordinates.end(),
+                       [&](const BoundaryCoordinate& c) { return c.name == key; })) {
+        r.AddIssue("/boundary/fit/degrees/" + key, "not a coordinate of this boundary study");
+      }
+    }
+  }
+  b.fit.exclude_below_deg_s =
+      r.Number("/boundary/fit/exclude_below_deg_s", 0.0, Bounds::NonNegative());
   const std::string loss = r.Choice("/boundary/fit/loss", "squared", {"squared", "huber", "cauchy"});
   b.fit.loss = loss == "huber"    ? boundary::LossKind::kHuber
                : loss == "cauchy" ? boundary::LossKind::kCauchy
@@ -222,6 +246,12 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
   b.verification.points = r.Integer(v + "/points", 6, Bounds{0.0, std::nullopt, 100000.0});
   b.verification.inside_factor = r.Number(v + "/inside_factor", 0.97, Bounds{std::nullopt, 0.0, 1.0});
   b.verification.outside_factor = r.Number(v + "/outside_factor", 1.03, Bounds{1.0, std::nullopt, 10.0});
+  b.verification.min_spin_deg_s =
+      r.Number(v + "/min_spin_deg_s",
+               b.verification.outside_factor > 1.0
+                   ? b.spin.x_tolerance_abs / (b.verification.outside_factor - 1.0)
+                   : 0.0,
+               Bounds::NonNegative());
   if (b.verification.inside_factor >= 1.0) {
     r.AddIssue(v + "/inside_factor", "must be below 1 (a spin just inside the surface)");
   }

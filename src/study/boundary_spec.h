@@ -14,9 +14,9 @@
 ///     "spin_deg_s": {"initial_lower", "initial_upper", "min", "max", "tolerance",
 ///                    "max_evaluations", "expand_factor"},
 ///     "stop_margin": ε, "stop_at_first_saturation": true,
-///     "fit": {"model": "polynomial" | "tracking_plus_misalignment", "degree", "loss",
-///             "loss_scale_deg_s", "cv_folds"},
-///     "verification": {"points", "inside_factor", "outside_factor"},
+///     "fit": {"model": "polynomial" | "tracking_plus_misalignment", "degree",
+///             "degrees": {"<coordinate>": max exponent}, "exclude_below_deg_s", "loss", "loss_scale_deg_s", "cv_folds"},
+///     "verification": {"points", "inside_factor", "outside_factor", "min_spin_deg_s"},
 ///     "reference": {"label", "spin_deg_s"}        (drawn on the acceptable-area plots)
 ///   }
 /// Coordinates: scalar campaign parameters other than the spin magnitude (inertia_ratio,
@@ -48,6 +48,11 @@ const char* ToString(BoundaryDesign design);
 struct BoundaryFitSpec {
   boundary::SurfaceModelKind model = boundary::SurfaceModelKind::kPolynomial;
   int degree = 2;                                  ///< polynomial total degree
+  std::vector<int> max_exponents;                  ///< per coordinate (−1: none); fit/degrees
+  /// Points with ω_crit below this [deg/s] are reported but not fitted: the boundary jumps (from
+  /// ≈5 to ≈1.2 deg/s between 4.5 and 5 mm of misalignment, where the approach impulse alone
+  /// nearly fills the wheels), and one smooth surface across a jump fits neither side.
+  double exclude_below_deg_s = 0.0;
   boundary::LossKind loss = boundary::LossKind::kSquared;
   double loss_scale = 1.0;                         ///< robust loss scale [deg/s]
   int cv_folds = 4;                                ///< 0: no cross-validation
@@ -57,6 +62,10 @@ struct BoundaryVerificationSpec {
   long points = 6;              ///< coordinates drawn (Philox) in the box; 2 runs each
   double inside_factor = 0.97;  ///< spin = factor·ω_fit, expected not to saturate
   double outside_factor = 1.03; ///< expected to saturate
+  /// Smallest fitted spin a verification point may have [deg/s]: below it the ±(1 − factor) band
+  /// is narrower than the boundary points' own root tolerance, so the check would test the root
+  /// finder, not the surface. Default: spin tolerance / (outside_factor − 1).
+  double min_spin_deg_s = 0.0;
 };
 
 struct BoundarySpec {

@@ -202,6 +202,38 @@ TEST(SurfaceFit, RobustLossResistsAnOutlier) {
   EXPECT_LT(err_huber, 0.2 * err_plain);
 }
 
+/// Exponent caps: degree 4 with d ≤ 4 and R̃ ≤ 1 leaves the 5 + 4 monomials d^0..4 and d^0..3·R̃
+/// (not d^4·R̃: total degree 5), and a boundary quartic in d, linear in R̃, is recovered exactly
+/// (no noise: to 1e-8 of coefficients of order 1–20, the solver's tolerance).
+TEST(SurfaceFit, ExponentCapsKeepOnlyTheAllowedMonomials) {
+  SurfaceModelSpec m = Polynomial2D(4);
+  m.max_exponents = {4, 1};
+  const std::vector<std::string> names = m.CoefficientNames();
+  ASSERT_EQ(names.size(), 9u);
+  for (const std::string& n : names) EXPECT_EQ(n.find("R_wheel^"), std::string::npos) << n;
+  auto truth = [](const std::vector<double>& z) {
+    const double x = 2 * z[0] / 15.0 - 1, y = 2 * (z[1] - 120.0) / 80.0 - 1;
+    return 20 - 6 * x + 3 * x * x - 1.5 * x * x * x + 0.7 * x * x * x * x + 0.3 * y - 0.2 * x * y;
+  };
+  std::vector<std::vector<double>> z;
+  std::vector<double> w;
+  for (int i = 0; i <= 10; ++i) {
+    for (double r : {120.0, 160.0, 200.0}) {
+      z.push_back({1.5 * i, r});
+      w.push_back(truth(z.back()));
+    }
+  }
+  const SurfaceFit fit = FitSurface(m, z, w);
+  EXPECT_LT(fit.max_residual, 1e-8);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const double expected = names[k] == "1" ? 20 : names[k] == "misalignment_mm" ? -6
+                            : names[k] == "misalignment_mm^2" ? 3 : names[k] == "misalignment_mm^3" ? -1.5
+                            : names[k] == "misalignment_mm^4" ? 0.7 : names[k] == "R_wheel" ? 0.3
+                            : names[k] == "misalignment_mm*R_wheel" ? -0.2 : 0.0;
+    EXPECT_NEAR(fit.coefficients[static_cast<int>(k)], expected, 1e-8) << names[k];
+  }
+}
+
 TEST(SurfaceFit, FewerPointsThanCoefficientsIsAClearError) {
   const std::vector<std::vector<double>> z = {{1, 130}, {2, 140}, {3, 150}};
   const std::vector<double> w = {20, 19, 18};
