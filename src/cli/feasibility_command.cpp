@@ -145,6 +145,7 @@ json SizingSummary(const json& r) {
               {"sizing_margin", r["margin"]},
               {"physical_lower_bound_Nms", r["physical_lower_bound"]},
               {"verified_with_recommended_wheel", r["verification"]["verified"]},
+              {"worst_case_captures", r["verification"].value("worst_case_captures", false)},
               {"evaluations", r["evaluations"]}};
 }
 
@@ -326,8 +327,11 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
     std::ostringstream w;
     w << "; sizing recommends H_max = " << z["recommended_wheel_momentum_Nms"].get<double>()
       << " N·m·s and " << z["recommended_wheel_torque_Nm"].get<double>() << " N·m per wheel ("
-      << (z["verified_with_recommended_wheel"].get<bool>() ? "verified" : "NOT verified")
-      << " by re-simulating the worst case)";
+      << (z["verified_with_recommended_wheel"].get<bool>() ? "no saturation" : "SATURATES")
+      << " when the worst case is re-simulated with it"
+      << (z["worst_case_captures"].get<bool>()
+              ? ")"
+              : "; that worst case does not capture within the time limit whatever the wheel)");
     assessment.reason += w.str();
   }
   json requirements = json::array();

@@ -144,6 +144,11 @@ json RandomJson(const search::WorstCaseResult& w) {
   j["peak_wheel_momentum"] = random;
   j["search_minus_random"] = search - random;
   j["search_over_random"] = random > 0 ? json(search / random) : json(nullptr);
+  // The objective both maximised: the peak demand, or for runaway points (both at the cap)
+  // cap·(2 − t_cap/T), so the sooner one ran away scores higher (search/worst_case.h).
+  j["objective"] = w.search.random_best_value;
+  j["search_objective"] = w.search.value;
+  j["search_objective_minus_random"] = w.search.value - w.search.random_best_value;
   return j;
 }
 
