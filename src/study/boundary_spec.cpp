@@ -191,12 +191,15 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
                                      {"polynomial", "tracking_plus_misalignment"});
   b.fit.model = model == "polynomial" ? boundary::SurfaceModelKind::kPolynomial
                                       : boundary::SurfaceModelKind::kTrackingPlusMisalignment;
-  b.fit.degree = static_cast<int>(r.Integer("/boundary/fit/degree", 2));
-  if (b.fit.degree < 0 || b.fit.degree > 12) {
-    r.AddIssue("/boundary/fit/degree", "a polynomial's total degree must be 0..12, got " +
-                                           std::to_string(b.fit.degree));
-  }
-  if (b.fit.model != boundary::SurfaceModelKind::kPolynomial && r.Has("/boundary/fit/degree")) {
+  if (b.fit.model == boundary::SurfaceModelKind::kPolynomial) {
+    // Read (and so recorded in the resolved study) only for the polynomial: the resolved study
+    // of a physical-model fit must load again.
+    b.fit.degree = static_cast<int>(r.Integer("/boundary/fit/degree", 2));
+    if (b.fit.degree < 0 || b.fit.degree > 12) {
+      r.AddIssue("/boundary/fit/degree", "a polynomial's total degree must be 0..12, got " +
+                                             std::to_string(b.fit.degree));
+    }
+  } else if (r.Has("/boundary/fit/degree")) {
     r.AddIssue("/boundary/fit/degree", "only the polynomial model has a degree");
   }
   if (r.Has("/boundary/fit/degrees")) {

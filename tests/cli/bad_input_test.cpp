@@ -2,6 +2,9 @@
 // code 2 and name where the problem is (JSON pointer or line/column) — never crash, never run.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "run_tool.h"
@@ -65,6 +68,23 @@ TEST(CommandLine, EveryCommittedStudyValidates) {
     const ToolResult r = RunTool("validate '" + entry.path().string() + "'");
     EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
   }
+}
+
+// A report's `study` is the study with every default filled in; it must load again as it is
+// (what `rerun` and resume rely on). Checked on every committed top-level report.
+TEST(CommandLine, EveryCommittedReportsResolvedStudyLoadsAgain) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SourcePath("reports"))) {
+    const std::filesystem::path report = entry.path() / "report.json";
+    if (!std::filesystem::exists(report)) continue;
+    const nlohmann::json study = nlohmann::json::parse(ReadText(report.string())).at("study");
+    const std::string path = FreshDir("resolved-" + entry.path().filename().string()) + "/study.json";
+    std::ofstream(path) << study.dump(2);
+    const ToolResult r = RunTool("validate '" + path + "'");
+    EXPECT_EQ(r.exit_code, 0) << report << "\n" << r.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }
 
 }  // namespace
