@@ -4,7 +4,7 @@ set key bottom right
 set output 'best_so_far.png'
 set title "worstcase-cylinder: worst case found so far" noenhanced
 set xlabel 'evaluations (simulations)'
-set ylabel 'peak demanded |h_w| [N m s]'
+set ylabel 'objective: peak demanded |h_w|, or cap (2 - t_{cap}/T) for a runaway [N m s]'
 plot 'best_so_far.dat' using 1:2 with steps lw 2 lc rgb '#d7191c' title 'NLopt search', \
      'best_so_far.dat' using 1:3 with steps lw 2 lc rgb '#2b83ba' title 'random sampling', \
      1 with lines dt 2 lc rgb 'black' title 'H_{max}'

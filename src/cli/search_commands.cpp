@@ -108,7 +108,9 @@ std::string PlotBestSoFar(const std::string& dir, const std::string& title,
   gp << "set terminal pngcairo size 1000,600 enhanced font 'DejaVu Sans,11'\nset grid\n"
      << "set key bottom right\nset output 'best_so_far.png'\nset title \"" << title
      << ": worst case found so far\" noenhanced\nset xlabel 'evaluations (simulations)'\n"
-     << "set ylabel 'peak demanded |h_w| [N m s]'\n"
+     // Above the runaway cap the objective ranks runaways by time (search/worst_case.h).
+     << "set ylabel 'objective: peak demanded |h_w|, or cap (2 - t_{cap}/T) for a runaway "
+        "[N m s]'\n"
      << "plot 'best_so_far.dat' using 1:2 with steps lw 2 lc rgb '#d7191c' title 'NLopt search', "
         "\\\n     'best_so_far.dat' using 1:3 with steps lw 2 lc rgb '#2b83ba' title "
         "'random sampling'";
