@@ -33,8 +33,9 @@ namespace tumbledock::riccati {
 namespace {
 
 /// A_γ or V whose elimination pivot ratio min|u_kk|/max|u_kk| is below this is treated as
-/// singular (a cheap stand-in for a condition estimate: it is ≥ 1/cond₁ up to growth factors
-/// in practice; a bad transform is caught anyway by the final residual and Hurwitz checks).
+/// singular. A heuristic, cheaper than a condition estimate: a tiny pivot flags a (nearly)
+/// singular matrix, but an ill-conditioned one can have unremarkable pivots; what guards the
+/// result is the final residual and Hurwitz check (and the Schur fallback behind it).
 constexpr double kMinShiftPivotRatio = 1e-12;
 /// Shift retries (γ doubled each time) when A_γ or V is nearly singular.
 constexpr int kMaxShiftRetries = 3;
