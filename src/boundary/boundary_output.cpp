@@ -95,10 +95,9 @@ std::string Num(double x) {
   return s.str();
 }
 
-/// ω_fit at z with coordinate j set to x, coordinate `slice` (≠ j) at t ∈ [0, 1] of its range,
-/// the others at their middle.
-/// The fit along coordinate j at x, the slice coordinate at fraction t of its range, the others at
-/// their middle; NaN outside the fitted points' box (the fit is not drawn as an extrapolation).
+/// ω_fit with coordinate j at x, coordinate `slice` (≠ j) at fraction t ∈ [0, 1] of its range,
+/// the others at their middle; NaN outside the fitted points' box (the fit is not drawn as an
+/// extrapolation).
 double SliceValue(const study::BoundarySpec& b, const BoundaryRun& run, std::size_t j, double x,
                   int slice, double t) {
   const SurfaceFit& fit = *run.fit;

@@ -199,12 +199,6 @@ json PartStudyJson(const study::Study& s, const std::string& part, const std::st
   for (const std::string& section : ComposedSections()) {
     if (std::find(keep.begin(), keep.end(), section) == keep.end()) doc.erase(section);
   }
-  // A resolved optional without a value is null there ("absent"); the part reads it as absent.
-  if (doc.contains("search")) {
-    for (auto it = doc["search"].begin(); it != doc["search"].end();) {
-      it = it.value().is_null() ? doc["search"].erase(it) : std::next(it);
-    }
-  }
   // Only the sizing part reads the sizing settings of the shared search section.
   if (kind != "sizing" && doc.contains("search")) doc["search"].erase("sizing");
   // The boundary fixes the spin magnitude and its coordinates at each point: the rest of the set
