@@ -4,7 +4,8 @@
 //    controller's prediction included); wheels unlimited and capture not ending the run, so
 //    every run does exactly 6000 steps. Target: less than 1000 sb02md solves.
 //  * BM_*NominalInstances: the CARE instances that run actually solves (A(x), the design B,
-//    Q, R every 10 s along its trajectory), by SolveCare (the fast path) and by sb02md.
+//    Q, R at every control step), by SolveCare cold, by SolveCare warm-started from the
+//    previous step's P (what the controller does), and by sb02md.
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -34,8 +35,9 @@ void BM_NominalDockingRun600s(benchmark::State& state) {
   const study::Study s = NominalStudy();
   const dynamics::Plant plant(s.simulation.plant);
   const dynamics::PlantState initial = study::InitialPlantState(s.simulation, plant);
-  const sim::ControlLaw law = study::MakeControlLaw(s.simulation, plant);
   for (auto _ : state) {
+    // A fresh law per run, as campaigns do (it carries the previous step's P).
+    const sim::ControlLaw law = study::MakeControlLaw(s.simulation, plant);
     const sim::RunMetrics m = sim::Simulate(plant, initial, law, s.simulation.settings);
     benchmark::DoNotOptimize(m.peak_wheel_momentum);
     state.counters["control_steps"] = m.control_steps;
@@ -44,68 +46,105 @@ void BM_NominalDockingRun600s(benchmark::State& state) {
 BENCHMARK(BM_NominalDockingRun600s)->Unit(benchmark::kMillisecond);
 
 struct SdreInstance {
-  Eigen::Matrix<double, 12, 12> A, Q;
+  Eigen::Matrix<double, 12, 12> A;
   Eigen::Matrix<double, 12, 6> B;
-  Eigen::Matrix<double, 6, 6> R;
+  /// The controller's warm start: the previous step's solution extrapolated linearly,
+  /// P_{k−1} + (P_{k−1} − P_{k−2}) (cold solves; just P_{k−1} at the second step).
+  Eigen::Matrix<double, 12, 12> P_guess;
 };
 
-/// The SDRE problems of the nominal run at t = 0, 10, ..., 590 s.
-const std::vector<SdreInstance>& NominalInstances() {
-  static const std::vector<SdreInstance> instances = [] {
-    const study::Study s = NominalStudy();
+struct NominalSet {
+  Eigen::Matrix<double, 12, 12> Q;
+  Eigen::Matrix<double, 6, 6> R;
+  std::vector<SdreInstance> steps;  ///< every control step after the first
+};
+
+/// The SDRE problems of the nominal run at every control step, each with the guess the
+/// controller's warm start receives.
+const NominalSet& NominalInstances() {
+  static const NominalSet set = [] {
+    study::Study s = NominalStudy();
+    s.simulation.settings.output_step = s.simulation.settings.control_period;
     const dynamics::Plant plant(s.simulation.plant);
     const control::SdreController controller(s.simulation.plant, s.simulation.control.sdre);
-    std::vector<SdreInstance> v;
+    NominalSet v;
+    v.Q = controller.settings().Q;
+    v.R = controller.settings().R;
+    Eigen::Matrix<double, 12, 12> P_1;  // P_{k−1}
+    Eigen::Matrix<double, 12, 12> P_2;  // P_{k−2}
+    int solved = 0;
     const sim::TrajectoryObserver observer = [&](const sim::TrajectorySample& sample) {
-      if (static_cast<long>(sample.t * 10.0 + 0.5) % 100 != 0) return;
       const control::SdcModel model = controller.Factorise(sample.t, sample.state);
-      v.push_back({model.A, controller.settings().Q, controller.DesignInputMatrix(model),
-                   controller.settings().R});
+      const Eigen::Matrix<double, 12, 6> B = controller.DesignInputMatrix(model);
+      if (solved >= 1) {
+        const Eigen::Matrix<double, 12, 12> guess = solved >= 2 ? Eigen::Matrix<double, 12, 12>(2.0 * P_1 - P_2) : P_1;
+        v.steps.push_back({model.A, B, guess});
+      }
+      P_2 = P_1;
+      P_1 = riccati::SolveCare<12, 6>(model.A, B, v.Q, v.R).P;
+      ++solved;
     };
     sim::Simulate(plant, study::InitialPlantState(s.simulation, plant),
                   study::MakeControlLaw(s.simulation, plant), s.simulation.settings, observer);
     return v;
   }();
-  return instances;
+  return set;
 }
 
-void BM_SolveCareNominalInstances(benchmark::State& state) {
-  const std::vector<SdreInstance>& instances = NominalInstances();
+/// SolveCare on every step of the nominal run, cold (`warm` false) or from the previous step's
+/// P as the controller does.
+void SolveNominalInstances(benchmark::State& state, bool warm) {
+  const NominalSet& set = NominalInstances();
   std::size_t i = 0;
   int failures = 0;
   int split = 0;
+  int rejected = 0;
+  double iterations = 0.0;
   for (auto _ : state) {
-    const SdreInstance& c = instances[i];
-    const riccati::CareResult<12> r = riccati::SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
+    const SdreInstance& c = set.steps[i];
+    const riccati::CareResult<12> r = riccati::SolveCare<12, 6>(
+        c.A, c.B, set.Q, set.R, {}, warm ? &c.P_guess : nullptr);
     benchmark::DoNotOptimize(r.P.data());
     failures += r.ok() ? 0 : 1;
+    rejected += r.warm_start_rejected ? 1 : 0;
     split += r.method == riccati::CareMethod::kBlockSplit ? 1 : 0;
-    i = (i + 1) % instances.size();
+    iterations += r.iterations;
+    i = (i + 1) % set.steps.size();
   }
   state.counters["failures"] = failures;
+  state.counters["warm_start_rejected"] = rejected;
   state.counters["block_split_fraction"] =
       benchmark::Counter(split, benchmark::Counter::kAvgIterations);
-  state.counters["instances"] = static_cast<double>(instances.size());
+  state.counters["instances"] = static_cast<double>(set.steps.size());
+  // Doubling iterations or warm-start steps per solve, both halves of the split together.
+  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
+
+void BM_SolveCareNominalInstances(benchmark::State& state) { SolveNominalInstances(state, false); }
 BENCHMARK(BM_SolveCareNominalInstances);
 
+void BM_SolveCareWarmNominalInstances(benchmark::State& state) {
+  SolveNominalInstances(state, true);
+}
+BENCHMARK(BM_SolveCareWarmNominalInstances);
+
 void BM_Sb02mdNominalInstances(benchmark::State& state) {
-  const std::vector<SdreInstance>& instances = NominalInstances();
-  std::vector<Eigen::MatrixXd> A, B, Q, R;
-  for (const SdreInstance& c : instances) {
+  const NominalSet& set = NominalInstances();
+  std::vector<Eigen::MatrixXd> A, B;
+  for (const SdreInstance& c : set.steps) {
     A.emplace_back(c.A);
     B.emplace_back(c.B);
-    Q.emplace_back(c.Q);
-    R.emplace_back(c.R);
   }
+  const Eigen::MatrixXd Q = set.Q;
+  const Eigen::MatrixXd R = set.R;
   riccati::testing::SlicotCare slicot(12, 6);
   std::size_t i = 0;
   int failures = 0;
   for (auto _ : state) {
-    const riccati::testing::SlicotResult& r = slicot.SolveSb02md(A[i], B[i], Q[i], R[i]);
+    const riccati::testing::SlicotResult& r = slicot.SolveSb02md(A[i], B[i], Q, R);
     benchmark::DoNotOptimize(r.X.data());
     failures += r.ok() ? 0 : 1;
-    i = (i + 1) % instances.size();
+    i = (i + 1) % A.size();
   }
   state.counters["failures"] = failures;
 }

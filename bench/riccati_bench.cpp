@@ -85,11 +85,19 @@ void BM_SolveCareSchur(benchmark::State& state) {
 void BM_SolveCareDoubling(benchmark::State& state) {
   RunSolver<tumbledock::riccati::SolveCareDoubling<12, 6>>(state, RandomInstances());
 }
+/// SolveCare without a guess, as a plain function pointer (its guess parameter defaults).
+CareResult<12> SolveCareCold(const Eigen::Matrix<double, 12, 12>& A,
+                             const Eigen::Matrix<double, 12, 6>& B,
+                             const Eigen::Matrix<double, 12, 12>& Q,
+                             const Eigen::Matrix<double, 6, 6>& R,
+                             const tumbledock::riccati::CareOptions& options) {
+  return tumbledock::riccati::SolveCare<12, 6>(A, B, Q, R, options);
+}
 void BM_SolveCare(benchmark::State& state) {
-  RunSolver<tumbledock::riccati::SolveCare<12, 6>>(state, RandomInstances());
+  RunSolver<SolveCareCold>(state, RandomInstances());
 }
 void BM_SolveCareBlockDiagonal(benchmark::State& state) {
-  RunSolver<tumbledock::riccati::SolveCare<12, 6>>(state, BlockDiagonalInstances());
+  RunSolver<SolveCareCold>(state, BlockDiagonalInstances());
 }
 
 void BM_Sb02md(benchmark::State& state) {

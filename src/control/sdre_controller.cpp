@@ -169,9 +169,16 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
   }
 
   const Matrix12x6d B_design = DesignInputMatrix(model);
-  const riccati::CareResult<12> care =
-      riccati::SolveCare<12, 6>(model.A, B_design, settings_.Q, settings_.R, settings_.care);
+  const bool warm = settings_.warm_start && previous != nullptr && previous->P_valid;
+  Matrix12d P_guess;
+  if (warm) {
+    P_guess = previous->P;
+    if (previous->P_change_valid) P_guess += previous->P_change;
+  }
+  const riccati::CareResult<12> care = riccati::SolveCare<12, 6>(
+      model.A, B_design, settings_.Q, settings_.R, settings_.care, warm ? &P_guess : nullptr);
   step.care_status = care.status;
+  step.care_warm_start_rejected = care.warm_start_rejected;
   step.care_method = care.method;
   step.care_fell_back = care.fell_back;
   step.care_relative_residual = care.relative_residual;
@@ -181,6 +188,12 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
   if (care.ok() && care.P.allFinite()) {
     step.gain.noalias() = R_inv_ * (B_design.transpose() * care.P);
     step.gain_valid = step.gain.allFinite();
+    step.P = care.P;
+    step.P_valid = true;
+    if (previous != nullptr && previous->P_valid) {
+      step.P_change = care.P - previous->P;
+      step.P_change_valid = true;
+    }
   }
   if (!step.gain_valid) {
     step.gain.setZero();

@@ -53,6 +53,9 @@ struct SdreSettings {
   /// the debris (≈ 0.43 rad/s nominal), and holding their value at t would leave an O(T) lag
   /// (docs/sdre.md, "Zero-order hold"). 0: everything at t.
   double hold_period = 0.1;
+  /// Start the Riccati solve from the previous step's P when Compute is given one (docs/sdre.md,
+  /// "Warm start"): the same stabilising P to rounding, at a fraction of the cost.
+  bool warm_start = true;
   riccati::CareOptions care;
 };
 
@@ -79,6 +82,15 @@ struct ControlStep {
   Matrix6x12d gain = Matrix6x12d::Zero();
   bool gain_valid = false;
   bool gain_from_previous = false;    ///< the solve failed and the previous gain was reused
+  /// This step's Riccati solution when the solve succeeded (P_valid), and its change from the
+  /// previous step's when that one succeeded too (P_change_valid): the next step's warm start
+  /// is P + P_change, a linear extrapolation (P changes smoothly along a run: the guess' error
+  /// drops from ≈ 2e-3 to ≈ 6e-5 of ‖P‖ in the nominal case, one warm-start step less).
+  Matrix12d P = Matrix12d::Zero();
+  Matrix12d P_change = Matrix12d::Zero();
+  bool P_valid = false;
+  bool P_change_valid = false;
+  bool care_warm_start_rejected = false;  ///< a warm start was tried and did not converge
   bool input_non_finite = false;      ///< x or u_ff was not finite: the command is zero
 };
 
@@ -118,8 +130,10 @@ class SdreController {
   /// the feedforward alone (or zero without feedforward), never NaN.
   ControlStep Compute(double t, const dynamics::PlantState& state) const;
 
-  /// As above; when the solve fails and `previous` carries a valid gain (previous->gain_valid),
-  /// that gain is reused (gain_from_previous = true) instead of dropping the feedback.
+  /// As above, with the previous step of the same run: its P (when valid) starts the Riccati
+  /// solve if settings().warm_start; when the solve fails and `previous` carries a valid gain
+  /// (previous->gain_valid), that gain is reused (gain_from_previous = true) instead of dropping
+  /// the feedback.
   ControlStep Compute(double t, const dynamics::PlantState& state,
                       const ControlStep* previous) const;
 

@@ -1,5 +1,5 @@
-/// SolveCare: block split when exact, else the doubling fast path checked by its residual,
-/// falling back to the Schur method. See care.h.
+/// SolveCare: block split when exact, else the warm start (given a guess) or the doubling fast
+/// path, each checked by its residual, falling back to the Schur method. See care.h.
 #include "riccati/care.h"
 
 #include <algorithm>
@@ -33,6 +33,8 @@ const char* ToString(CareMethod method) {
       return "doubling";
     case CareMethod::kBlockSplit:
       return "block split";
+    case CareMethod::kWarmStart:
+      return "warm start";
   }
   return "unknown";
 }
@@ -63,17 +65,33 @@ int Severity(CareStatus status) {
   return 4;
 }
 
+/// Warm start (if a guess is given and usable), else doubling, else Schur.
 template <int N, int M>
 CareResult<N> SolveUnsplit(const Eigen::Matrix<double, N, N>& A,
                            const Eigen::Matrix<double, N, M>& B,
                            const Eigen::Matrix<double, N, N>& Q,
-                           const Eigen::Matrix<double, M, M>& R, const CareOptions& options) {
-  if (!options.allow_fast_path) return SolveCareSchur<N, M>(A, B, Q, R, options);
-  const CareResult<N> fast = SolveCareDoubling<N, M>(A, B, Q, R, options);
-  if (fast.ok() || fast.status == CareStatus::kInvalidInput) return fast;
-  CareResult<N> result = SolveCareSchur<N, M>(A, B, Q, R, options);
-  result.fell_back = true;
-  result.iterations = fast.iterations;
+                           const Eigen::Matrix<double, M, M>& R, const CareOptions& options,
+                           const Eigen::Matrix<double, N, N>* P_guess) {
+  int spent = 0;
+  bool rejected = false;
+  if (P_guess != nullptr && options.allow_warm_start && N <= kMaxWarmStartStates) {
+    const CareResult<N> warm = SolveCareWarmStart<N, M>(A, B, Q, R, *P_guess, options);
+    if (warm.ok() || warm.status == CareStatus::kInvalidInput) return warm;
+    spent = warm.iterations;
+    rejected = true;
+  }
+  CareResult<N> result;
+  if (options.allow_fast_path) {
+    result = SolveCareDoubling<N, M>(A, B, Q, R, options);
+    spent += result.iterations;
+  }
+  if (!options.allow_fast_path || (!result.ok() && result.status != CareStatus::kInvalidInput)) {
+    const bool fast_path_failed = options.allow_fast_path;
+    result = SolveCareSchur<N, M>(A, B, Q, R, options);
+    result.fell_back = fast_path_failed;
+  }
+  result.iterations = spent;
+  result.warm_start_rejected = rejected;
   return result;
 }
 
@@ -82,7 +100,7 @@ CareResult<N> SolveUnsplit(const Eigen::Matrix<double, N, N>& A,
 template <int N, int M>
 CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, M>& B,
                         const Eigen::Matrix<double, N, N>& Q, const Eigen::Matrix<double, M, M>& R,
-                        const CareOptions& options) {
+                        const CareOptions& options, const Eigen::Matrix<double, N, N>* P_guess) {
   if constexpr (N >= 2 && N % 2 == 0 && M >= 2 && M % 2 == 0) {
     constexpr int kN1 = N / 2;
     constexpr int kM1 = M / 2;
@@ -91,18 +109,27 @@ CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matri
         Q.allFinite() && R.allFinite() && OffDiagonalBlocksZero<N, N, kN1, kN1>(A) &&
         OffDiagonalBlocksZero<N, M, kN1, kM1>(B) && OffDiagonalBlocksZero<N, N, kN1, kN1>(Q) &&
         OffDiagonalBlocksZero<M, M, kM1, kM1>(R)) {
+      // A guess splits like P: its off-diagonal blocks are the part a warm start ignores.
+      internal::MatN<kN1> guess_first;
+      internal::MatN<kN1> guess_second;
+      if (P_guess != nullptr) {
+        guess_first = P_guess->template topLeftCorner<kN1, kN1>();
+        guess_second = P_guess->template bottomRightCorner<kN1, kN1>();
+      }
       const CareResult<kN1> first = SolveCare<kN1, kM1>(
           A.template topLeftCorner<kN1, kN1>(), B.template topLeftCorner<kN1, kM1>(),
-          Q.template topLeftCorner<kN1, kN1>(), R.template topLeftCorner<kM1, kM1>(), options);
+          Q.template topLeftCorner<kN1, kN1>(), R.template topLeftCorner<kM1, kM1>(), options,
+          P_guess != nullptr ? &guess_first : nullptr);
       const CareResult<kN1> second = SolveCare<kN1, kM1>(
           A.template bottomRightCorner<kN1, kN1>(), B.template bottomRightCorner<kN1, kM1>(),
           Q.template bottomRightCorner<kN1, kN1>(), R.template bottomRightCorner<kM1, kM1>(),
-          options);
+          options, P_guess != nullptr ? &guess_second : nullptr);
       CareResult<N> result;
       result.method = CareMethod::kBlockSplit;
       result.P.template topLeftCorner<kN1, kN1>() = first.P;
       result.P.template bottomRightCorner<kN1, kN1>() = second.P;
       result.fell_back = first.fell_back || second.fell_back;
+      result.warm_start_rejected = first.warm_start_rejected || second.warm_start_rejected;
       result.iterations = first.iterations + second.iterations;
       result.doubling_shift = std::max(first.doubling_shift, second.doubling_shift);
       const CareResult<kN1>& worse =
@@ -144,13 +171,14 @@ CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matri
       return result;
     }
   }
-  return SolveUnsplit<N, M>(A, B, Q, R, options);
+  return SolveUnsplit<N, M>(A, B, Q, R, options, P_guess);
 }
 
 #define TUMBLEDOCK_RICCATI_INSTANTIATE_CARE(N, M)                                       \
   template CareResult<N> SolveCare<N, M>(                                               \
       const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, N, M>&,           \
-      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, M, M>&, const CareOptions&);
+      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, M, M>&,           \
+      const CareOptions&, const Eigen::Matrix<double, N, N>*);
 TUMBLEDOCK_RICCATI_FOR_EACH_SIZE(TUMBLEDOCK_RICCATI_INSTANTIATE_CARE)
 #undef TUMBLEDOCK_RICCATI_INSTANTIATE_CARE
 

@@ -26,8 +26,17 @@
 ///      H_{k+1} = H_k + E_kᵀ H_k (I + G_k H_k)⁻¹ E_k  →  P (quadratically),
 ///    all fixed-size Eigen (Gauss–Jordan with partial pivoting, coefficient-based products),
 ///    no LAPACK, no allocation.
+///  * Warm start (simplified Newton–Kleinman from a guess P₀, e.g. the previous control
+///    step's P; n ≤ kMaxWarmStartStates): with the Lyapunov operator of the guess' closed loop
+///    A₀ = A − G·P₀ factorised once (symmetric_lyapunov.h),
+///      P_{k+1} = P_k + ΔP_k,   A₀ᵀ·ΔP_k + ΔP_k·A₀ = −R(P_k).
+///    Newton's method would re-form the operator at every P_k; keeping A₀ costs one
+///    factorisation for all steps and converges linearly with a rate ∝ ‖P_k − P₀‖, which is
+///    tiny when P₀ is close (≈ 1e-4 per SDRE step). Stops when the predicted remaining change
+///    is below warm_start_tolerance. The converged P solves the CARE; that it is the
+///    stabilising one is checked (Hurwitz closed loop) as for every method.
 ///  * Block split: exactly block-diagonal (A, B, Q, R) with leading blocks n/2 × m/2 are
-///    solved as two independent CAREs (recursively), P = diag(P1, P2).
+///    solved as two independent CAREs (recursively), P = diag(P1, P2); a guess is split too.
 /// Diagnostics for every solve: relative residual (see CareOptions::residual_tolerance) and
 /// max Re λ(A − G·P) of the returned P (eigenvalues-only Hessenberg QR of the n×n closed
 /// loop, spectral_abscissa.h).
@@ -49,7 +58,12 @@ enum class CareMethod {
   kSchur,       ///< ordered real Schur form of the Hamiltonian (LAPACK dgees), P = X·Y⁻¹
   kDoubling,    ///< structure-preserving doubling algorithm (SDA), fixed-size Eigen
   kBlockSplit,  ///< block-diagonal problem split into independent smaller CAREs
+  kWarmStart,   ///< simplified Newton–Kleinman from a guess (the previous step's P)
 };
+
+/// Largest n for which a guess is used: the Lyapunov operator on symmetric n×n matrices is
+/// n(n+1)/2 square (21 for n = 6; for n = 12 its 78³/3 factorisation costs more than doubling).
+inline constexpr int kMaxWarmStartStates = 6;
 
 const char* ToString(CareStatus status);
 const char* ToString(CareMethod method);
@@ -69,6 +83,12 @@ struct CareOptions {
   double doubling_tolerance = 1e-14;
   int max_doubling_iterations = 60;
   bool allow_fast_path = true;    ///< try SDA first, fall back to Schur on failure
+  bool allow_warm_start = true;   ///< use a guess when one is given (else it is ignored)
+  /// Warm start stops when its relative change ‖ΔP‖_F/‖P‖_F, or the remaining change
+  /// predicted from the observed contraction rate c (‖ΔP‖·c/(1 − c)), is below this.
+  double warm_start_tolerance = 1e-14;
+  /// Warm-start steps before giving up (then doubling, then Schur).
+  int max_warm_start_steps = 8;
   bool allow_block_split = true;  ///< split exactly block-diagonal problems
   /// Size of the leading diagonal block for block splitting (0: detect automatically).
   /// Only split_size == n/2 (with m/2 inputs) is supported; other values disable splitting.
@@ -107,7 +127,10 @@ struct CareResult {
   double relative_residual = 0.0;          ///< as defined in CareOptions
   double normalized_residual = 0.0;        ///< as defined in CareOptions
   CareTermNorms term_norms;                ///< what both residuals are made of
-  int iterations = 0;  ///< doubling iterations spent, also by a failed fast path (0: Schur only)
+  /// Iterations spent: doubling iterations plus warm-start steps, also those of a method that
+  /// failed before the one that produced P (0: Schur only).
+  int iterations = 0;
+  bool warm_start_rejected = false;  ///< a guess was given but did not converge (any part)
   double max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·R⁻¹·Bᵀ·P) [1/s]
   double doubling_shift = 0.0;             ///< γ used by the doubling method (0 otherwise) [1/s]
   const char* detail = "";                 ///< why it stopped or failed (static string)
@@ -129,11 +152,25 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
                                 const Eigen::Matrix<double, M, M>& R,
                                 const CareOptions& options = {});
 
-/// The SDRE entry point: block split when exact, else the fast path, each checked by its
-/// residual and falling back to the Schur method.
+/// Simplified Newton–Kleinman from the guess P_guess (no fallback: returns its own status;
+/// kNotConverged when the guess is not finite, its Lyapunov operator is singular, the steps
+/// do not contract, or the result is not stabilising). Any n, but meant for n ≤
+/// kMaxWarmStartStates.
+template <int N, int M>
+CareResult<N> SolveCareWarmStart(const Eigen::Matrix<double, N, N>& A,
+                                 const Eigen::Matrix<double, N, M>& B,
+                                 const Eigen::Matrix<double, N, N>& Q,
+                                 const Eigen::Matrix<double, M, M>& R,
+                                 const Eigen::Matrix<double, N, N>& P_guess,
+                                 const CareOptions& options = {});
+
+/// The SDRE entry point: block split when exact; then the warm start from `P_guess` when one
+/// is given (and n ≤ kMaxWarmStartStates), else or if that fails the doubling fast path, each
+/// checked by its residual and falling back to the Schur method.
 template <int N, int M>
 CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, M>& B,
                         const Eigen::Matrix<double, N, N>& Q, const Eigen::Matrix<double, M, M>& R,
-                        const CareOptions& options = {});
+                        const CareOptions& options = {},
+                        const Eigen::Matrix<double, N, N>* P_guess = nullptr);
 
 }  // namespace tumbledock::riccati

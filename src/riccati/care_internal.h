@@ -176,10 +176,10 @@ inline Residuals ResidualsFromNorms(const CareTermNorms& n) {
   return r;
 }
 
-/// The term norms of P; also returns A − G·P.
+/// The residual R(P) = AᵀP + PA − PGP + Q and its term norms; also returns A − G·P.
 template <int N>
-CareTermNorms ComputeTermNorms(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q,
-                               const MatN<N>& P, MatN<N>& A_closed) {
+CareTermNorms ComputeResidualMatrix(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q,
+                                    const MatN<N>& P, MatN<N>& residual, MatN<N>& A_closed) {
   MatN<N> PA;
   // lazyProduct: coefficient-based kernels; Eigen's GEMM path packs operands, which costs
   // more than the product itself at these sizes.
@@ -189,8 +189,16 @@ CareTermNorms ComputeTermNorms(const MatN<N>& A, const MatN<N>& G, const MatN<N>
   MatN<N> PGP;
   PGP.noalias() = P.lazyProduct(GP);
   A_closed = A - GP;
-  const MatN<N> residual = PA.transpose() + PA - PGP + Q;
+  residual = PA.transpose() + PA - PGP + Q;
   return CareTermNorms{residual.norm(), Q.norm(), PA.norm(), PGP.norm()};
+}
+
+/// The term norms of P; also returns A − G·P.
+template <int N>
+CareTermNorms ComputeTermNorms(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q,
+                               const MatN<N>& P, MatN<N>& A_closed) {
+  MatN<N> residual;
+  return ComputeResidualMatrix<N>(A, G, Q, P, residual, A_closed);
 }
 
 template <int N>
@@ -214,11 +222,11 @@ inline bool ResidualAccepted(double relative, double normalized, const CareOptio
 
 /// Fills residual and closed-loop diagnostics and decides the final status of a P that a
 /// method produced.
+/// This form takes the term norms and A − G·P of result.P already computed.
 template <int N>
-void FinishCare(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const CareOptions& options,
-                CareResult<N>& result) {
-  MatN<N> A_closed;
-  result.term_norms = ComputeTermNorms<N>(A, G, Q, result.P, A_closed);
+void FinishCare(const CareTermNorms& term_norms, const MatN<N>& A_closed,
+                const CareOptions& options, CareResult<N>& result) {
+  result.term_norms = term_norms;
   const Residuals r = ResidualsFromNorms(result.term_norms);
   result.relative_residual = r.relative;
   result.normalized_residual = r.normalized;
@@ -235,6 +243,14 @@ void FinishCare(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const Care
   } else {
     result.status = CareStatus::kSuccess;
   }
+}
+
+template <int N>
+void FinishCare(const MatN<N>& A, const MatN<N>& G, const MatN<N>& Q, const CareOptions& options,
+                CareResult<N>& result) {
+  MatN<N> A_closed;
+  const CareTermNorms term_norms = ComputeTermNorms<N>(A, G, Q, result.P, A_closed);
+  FinishCare<N>(term_norms, A_closed, options, result);
 }
 
 }  // namespace tumbledock::riccati::internal

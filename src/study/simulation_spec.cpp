@@ -243,14 +243,20 @@ sim::ControlLaw MakeControlLaw(const SimulationSpec& spec, const dynamics::Plant
       // (SdreSettings::assumed_thrust_offset_C); it is shared, immutable, by every copy of the law.
       auto controller =
           std::make_shared<const control::SdreController>(spec.plant, spec.control.sdre);
-      // Per-run memory: the last step, so that a failed Riccati solve reuses the last good gain.
-      // Each run builds its own law, so this state is never shared between threads.
+      // Per-run memory: the last step, whose P starts the next Riccati solve and whose gain a
+      // failed solve reuses. Each run builds its own law, so this state is never shared between
+      // threads; a law called again from an earlier time (a new run with the same law) forgets
+      // it, so every run starts cold and its numbers do not depend on what ran before.
       auto previous = std::make_shared<control::ControlStep>();
+      auto previous_t = std::make_shared<double>(0.0);
       auto has_previous = std::make_shared<bool>(false);
-      return [controller, previous, has_previous](double t, const dynamics::PlantState& state) {
+      return [controller, previous, previous_t, has_previous](double t,
+                                                              const dynamics::PlantState& state) {
+        if (*has_previous && !(t > *previous_t)) *has_previous = false;
         control::ControlStep step =
             controller->Compute(t, state, *has_previous ? previous.get() : nullptr);
         *previous = step;
+        *previous_t = t;
         *has_previous = true;
         return step;
       };

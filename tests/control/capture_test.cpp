@@ -4,6 +4,7 @@
 // standing offset and never captures (the debris' grip point keeps moving at x = 0).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "closed_loop.h"
@@ -92,6 +93,36 @@ TEST(Capture, PureFeedbackLeavesAStandingOffset) {
   EXPECT_TRUE(r.finite);
   EXPECT_FALSE(r.captured);
   EXPECT_GT(r.tail_min_distance, kStandingOffset);
+}
+
+TEST(Capture, WarmStartedRiccatiReproducesTheColdRun) {
+  // The warm start returns the same stabilising P as doubling to its tolerance (≈ 1e-14 of
+  // ‖P‖); the closed loop is exponentially stable, so such perturbations do not grow and the
+  // run's numbers agree far below anything reported. Bound: 6000 steps × 1e-14 ≈ 6e-11 per
+  // quantity if every step's difference added up; 1e-9 leaves margin.
+  constexpr double kRelativeAgreement = 1e-9;
+  const dynamics::PlantModel model = NominalPlantModel();
+  const dynamics::Plant plant(model);
+  SdreSettings cold_settings = DefaultSdreSettings(model);
+  cold_settings.warm_start = false;
+  const SdreController warm(model, DefaultSdreSettings(model));
+  const SdreController cold(model, cold_settings);
+  ClosedLoopSettings cfg;
+  cfg.duration = kCaptureDeadline;
+  const testing::ClosedLoopResult w = RunClosedLoop(plant, warm, NominalInitialState(plant), cfg);
+  const testing::ClosedLoopResult c = RunClosedLoop(plant, cold, NominalInitialState(plant), cfg);
+  ASSERT_TRUE(w.captured);
+  ASSERT_TRUE(c.captured);
+  EXPECT_EQ(w.capture_time, c.capture_time);
+  EXPECT_EQ(w.care_failures, 0);
+  const auto relative = [](double a, double b) { return std::abs(a - b) / std::abs(b); };
+  EXPECT_LE(relative(w.peak_wheel_momentum, c.peak_wheel_momentum), kRelativeAgreement);
+  EXPECT_LE(relative(w.peak_thrust_norm, c.peak_thrust_norm), kRelativeAgreement);
+  EXPECT_LE(relative(w.delta_v, c.delta_v), kRelativeAgreement);
+  EXPECT_LE((w.final_state.h_w_C - c.final_state.h_w_C).norm(),
+            kRelativeAgreement * c.final_state.h_w_C.norm());
+  std::printf("warm vs cold: peak |h_w| %.15g vs %.15g, Δv %.15g vs %.15g\n",
+              w.peak_wheel_momentum, c.peak_wheel_momentum, w.delta_v, c.delta_v);
 }
 
 }  // namespace

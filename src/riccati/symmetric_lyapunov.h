@@ -1,0 +1,135 @@
+#pragma once
+/// The Lyapunov operator L(X) = AᵀX + XA on symmetric n×n X, as a K×K matrix acting on the
+/// K = n(n+1)/2 independent entries of X (vech: X(p,q), p ≤ q, column by column), factorised
+/// once by LU with partial pivoting so that L(X) = C can be solved for many right-hand sides.
+/// Why the Kronecker form and not Bartels–Stewart: for n ≤ 6 (K ≤ 21) one K³/3 factorisation
+/// costs less than the real Schur form with vectors that Bartels–Stewart needs, and a repeated
+/// solve is a pair of triangular substitutions (K² each). L is singular iff A has eigenvalues
+/// λ_i + λ_j = 0; the pivot ratio flags (nearly) singular L.
+/// Fixed size, no allocation, reentrant.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include <Eigen/Dense>
+
+namespace tumbledock::riccati::internal {
+
+template <int N>
+class SymmetricLyapunovOperator {
+ public:
+  static constexpr int kUnknowns = N * (N + 1) / 2;
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Vec = Eigen::Matrix<double, kUnknowns, 1>;
+
+  /// Builds and factorises L for this A. pivot_ratio() tells how well it went.
+  explicit SymmetricLyapunovOperator(const Mat& A) {
+    // Column u = vech(AᵀE_u + E_u·A), E_u the symmetric unit matrix of entry (p, q):
+    // (AᵀE_u)(i,j) = A(p,i)[j=q] + A(q,i)[j=p],  (E_u·A)(i,j) = [i=p]A(q,j) + [i=q]A(p,j)
+    // (for p = q each bracket pair counts once).
+    int u = 0;
+    for (int q = 0; q < N; ++q) {
+      for (int p = 0; p <= q; ++p, ++u) {
+        int v = 0;
+        for (int j = 0; j < N; ++j) {
+          for (int i = 0; i <= j; ++i, ++v) {
+            double value = 0.0;
+            if (j == q) value += A(p, i);
+            if (j == p && p != q) value += A(q, i);
+            if (i == p) value += A(q, j);
+            if (i == q && p != q) value += A(p, j);
+            lu_(v, u) = value;
+          }
+        }
+      }
+    }
+    Factorise();
+  }
+
+  /// min|u_kk| / max|u_kk| of the LU factors: 0 if L is singular or not finite.
+  double pivot_ratio() const { return pivot_ratio_; }
+
+  /// The symmetric X with AᵀX + XA = C (C symmetric; only its upper triangle is read).
+  /// Meaningful only when pivot_ratio() > 0.
+  Mat Solve(const Mat& C) const {
+    // Plain loops on the row-major factors: at K ≤ 21 the per-call overhead of Eigen's
+    // dynamic-length segment dot products cost more than the arithmetic (measured).
+    std::array<double, kUnknowns> x;
+    int u = 0;
+    for (int q = 0; q < N; ++q) {
+      for (int p = 0; p <= q; ++p, ++u) x[static_cast<std::size_t>(u)] = C(p, q);
+    }
+    for (int k = 0; k < kUnknowns; ++k) {
+      std::swap(x[static_cast<std::size_t>(k)],
+                x[static_cast<std::size_t>(pivots_[static_cast<std::size_t>(k)])]);
+    }
+    const double* lu = lu_.data();
+    for (int k = 1; k < kUnknowns; ++k) {  // L (unit lower) forward substitution
+      const double* row = lu + k * kUnknowns;
+      double sum = 0.0;
+      for (int j = 0; j < k; ++j) sum += row[j] * x[static_cast<std::size_t>(j)];
+      x[static_cast<std::size_t>(k)] -= sum;
+    }
+    for (int k = kUnknowns - 1; k >= 0; --k) {  // U back substitution
+      const double* row = lu + k * kUnknowns;
+      double sum = 0.0;
+      for (int j = k + 1; j < kUnknowns; ++j) sum += row[j] * x[static_cast<std::size_t>(j)];
+      x[static_cast<std::size_t>(k)] =
+          (x[static_cast<std::size_t>(k)] - sum) * inverse_diagonal_[static_cast<std::size_t>(k)];
+    }
+    Mat X;
+    u = 0;
+    for (int q = 0; q < N; ++q) {
+      for (int p = 0; p <= q; ++p, ++u) {
+        X(p, q) = x[static_cast<std::size_t>(u)];
+        X(q, p) = x[static_cast<std::size_t>(u)];
+      }
+    }
+    return X;
+  }
+
+ private:
+  /// In-place LU with partial pivoting, row-major so that each row update is one contiguous
+  /// (vectorised) loop over the trailing columns.
+  void Factorise() {
+    double min_pivot = std::numeric_limits<double>::infinity();
+    double max_pivot = 0.0;
+    for (int k = 0; k < kUnknowns; ++k) {
+      int p = k;
+      double best = std::abs(lu_(k, k));
+      for (int i = k + 1; i < kUnknowns; ++i) {
+        const double a = std::abs(lu_(i, k));
+        if (a > best) {
+          best = a;
+          p = i;
+        }
+      }
+      pivots_[static_cast<std::size_t>(k)] = p;
+      if (!(best > 0.0) || !std::isfinite(best)) {
+        pivot_ratio_ = 0.0;
+        return;
+      }
+      min_pivot = std::min(min_pivot, best);
+      max_pivot = std::max(max_pivot, best);
+      if (p != k) lu_.row(k).swap(lu_.row(p));
+      const int tail = kUnknowns - 1 - k;
+      const double inverse_pivot = 1.0 / lu_(k, k);
+      inverse_diagonal_[static_cast<std::size_t>(k)] = inverse_pivot;
+      for (int i = k + 1; i < kUnknowns; ++i) {
+        const double l = lu_(i, k) * inverse_pivot;
+        lu_(i, k) = l;
+        if (l != 0.0) lu_.row(i).tail(tail) -= l * lu_.row(k).tail(tail);
+      }
+    }
+    pivot_ratio_ = min_pivot / max_pivot;
+  }
+
+  Eigen::Matrix<double, kUnknowns, kUnknowns, Eigen::RowMajor> lu_;
+  std::array<int, kUnknowns> pivots_{};
+  std::array<double, kUnknowns> inverse_diagonal_{};
+  double pivot_ratio_ = 0.0;
+};
+
+}  // namespace tumbledock::riccati::internal
