@@ -31,8 +31,10 @@ study::Study NominalStudy() {
   return study::LoadStudyFromJson(document, "bench");
 }
 
+/// Arg 1: the controller's warm start on (the default), 0: every solve cold.
 void BM_NominalDockingRun600s(benchmark::State& state) {
-  const study::Study s = NominalStudy();
+  study::Study s = NominalStudy();
+  s.simulation.control.sdre.warm_start = state.range(0) != 0;
   const dynamics::Plant plant(s.simulation.plant);
   const dynamics::PlantState initial = study::InitialPlantState(s.simulation, plant);
   for (auto _ : state) {
@@ -43,7 +45,7 @@ void BM_NominalDockingRun600s(benchmark::State& state) {
     state.counters["control_steps"] = m.control_steps;
   }
 }
-BENCHMARK(BM_NominalDockingRun600s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NominalDockingRun600s)->Arg(1)->Arg(0)->ArgName("warm")->Unit(benchmark::kMillisecond);
 
 struct SdreInstance {
   Eigen::Matrix<double, 12, 12> A;

@@ -24,6 +24,9 @@
 namespace tumbledock::riccati::internal {
 
 inline constexpr int kMaxSweepsPerEigenvalue = 30;
+/// Reflector vectors with 1-norm in this range are used unscaled (squares stay normal).
+inline constexpr double kSafeMin = 1e-150;
+inline constexpr double kSafeMax = 1e150;
 
 /// a ← a Hessenberg matrix similar to a (elimination with pivoting), entries below the first
 /// subdiagonal set to zero.
@@ -149,12 +152,17 @@ double SpectralAbscissa(const Eigen::Matrix<double, N, N>& X) {
                 p = a(k, k - 1);
                 q = a(k + 1, k - 1);
                 r = k != nn - 1 ? a(k + 2, k - 1) : 0.0;
+                // The reflector depends on the direction of (p, q, r) only; EISPACK scales it by
+                // x = |p| + |q| + |r| so that p² + q² + r² cannot overflow or underflow. Inside
+                // [kSafeMin, kSafeMax] it cannot anyway: skip that division (x = 1).
                 x = std::abs(p) + std::abs(q) + std::abs(r);
-                if (x != 0.0) {
+                if (x != 0.0 && !(x >= kSafeMin && x <= kSafeMax)) {
                   const double inv_x = 1.0 / x;
                   p *= inv_x;
                   q *= inv_x;
                   r *= inv_x;
+                } else if (x != 0.0) {
+                  x = 1.0;
                 }
               }
               s = std::copysign(std::sqrt(p * p + q * q + r * r), p);

@@ -26,22 +26,17 @@ class SymmetricLyapunovOperator {
 
   /// Builds and factorises L for this A. pivot_ratio() tells how well it went.
   explicit SymmetricLyapunovOperator(const Mat& A) {
-    // Column u = vech(AᵀE_u + E_u·A), E_u the symmetric unit matrix of entry (p, q):
-    // (AᵀE_u)(i,j) = A(p,i)[j=q] + A(q,i)[j=p],  (E_u·A)(i,j) = [i=p]A(q,j) + [i=q]A(p,j)
-    // (for p = q each bracket pair counts once).
+    // Column u of L is vech(S + Sᵀ) with S = Aᵀ·E_u, E_u the symmetric unit matrix of entry
+    // (p, q): S has column q equal to row p of A and column p equal to row q of A (p ≠ q), so
+    // column u has ≤ 2n nonzeros, scattered here (S(i,c) lands in vech entry (min, max) of
+    // (i, c); on the diagonal S(c,c) + S(c,c)ᵀ counts twice).
+    lu_.setZero();
     int u = 0;
     for (int q = 0; q < N; ++q) {
       for (int p = 0; p <= q; ++p, ++u) {
-        int v = 0;
-        for (int j = 0; j < N; ++j) {
-          for (int i = 0; i <= j; ++i, ++v) {
-            double value = 0.0;
-            if (j == q) value += A(p, i);
-            if (j == p && p != q) value += A(q, i);
-            if (i == p) value += A(q, j);
-            if (i == q && p != q) value += A(p, j);
-            lu_(v, u) = value;
-          }
+        for (int i = 0; i < N; ++i) {
+          lu_(Vech(i, q), u) += (i == q ? 2.0 : 1.0) * A(p, i);
+          if (p != q) lu_(Vech(i, p), u) += (i == p ? 2.0 : 1.0) * A(q, i);
         }
       }
     }
@@ -91,6 +86,11 @@ class SymmetricLyapunovOperator {
   }
 
  private:
+  /// Index of entry (i, j) = (j, i) in vech order (column by column, upper triangle).
+  static constexpr int Vech(int i, int j) {
+    return i <= j ? j * (j + 1) / 2 + i : i * (i + 1) / 2 + j;
+  }
+
   /// In-place LU with partial pivoting, row-major so that each row update is one contiguous
   /// (vectorised) loop over the trailing columns.
   void Factorise() {
