@@ -8,5 +8,6 @@ for study in uncontrolled-drift paper-nominal paper-cylinder-nominal \
              feasibility-paper-debris \
              worstcase-spherical worstcase-cylinder design-r sizing-paper-debris \
              paper-acceptable-area boundary-cylinder; do
-  "$root/build/tumbledock" run "$root/studies/$study.json" --out "$root/reports/$study" --quiet
+  # Relative paths: a report records its study file, which must not name this machine's clone.
+  (cd "$root" && build/tumbledock run "studies/$study.json" --out "reports/$study" --quiet)
 done
