@@ -79,7 +79,8 @@ const NominalSet& NominalInstances() {
       const control::SdcModel model = controller.Factorise(sample.t, sample.state);
       const Eigen::Matrix<double, 12, 6> B = controller.DesignInputMatrix(model);
       if (solved >= 1) {
-        const Eigen::Matrix<double, 12, 12> guess = solved >= 2 ? Eigen::Matrix<double, 12, 12>(2.0 * P_1 - P_2) : P_1;
+        const Eigen::Matrix<double, 12, 12> guess =
+            solved >= 2 ? Eigen::Matrix<double, 12, 12>(2.0 * P_1 - P_2) : P_1;
         v.steps.push_back({model.A, B, guess});
       }
       P_2 = P_1;

@@ -103,6 +103,7 @@ nlohmann::json SimulationResultJson(const sim::RunMetrics& m, const dynamics::Ac
       {"riccati",
        {{"failures", m.riccati_failures},
         {"fallbacks", m.riccati_fallbacks},
+        {"warm_start_rejections", m.riccati_warm_start_rejections},
         {"max_relative_residual", m.max_riccati_residual}}},
       {"control_steps", m.control_steps},
       {"units",

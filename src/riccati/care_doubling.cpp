@@ -133,12 +133,9 @@ CareResult<N> SolveCareDoubling(const Eigen::Matrix<double, N, N>& A,
                                 const CareOptions& options) {
   using Mat = internal::MatN<N>;
   CareResult<N> result;
-  result.method = CareMethod::kDoubling;
   Mat G;
   Mat Q_sym;
-  if (const char* why = internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym)) {
-    result.status = CareStatus::kInvalidInput;
-    result.detail = why;
+  if (!internal::StartCare<N, M>(A, B, Q, R, CareMethod::kDoubling, result, G, Q_sym)) {
     return result;
   }
   const Mat I = Mat::Identity();

@@ -59,6 +59,22 @@ const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, 
   return nullptr;
 }
 
+/// The common start of every method: sets result.method, checks the input and forms G and
+/// Q_sym (PrepareCare). Returns false, with result = kInvalidInput and the reason, when the
+/// input is invalid.
+template <int N, int M>
+bool StartCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, const MatN<N>& Q,
+               const Eigen::Matrix<double, M, M>& R, CareMethod method, CareResult<N>& result,
+               MatN<N>& G, MatN<N>& Q_sym) {
+  result.method = method;
+  if (const char* why = PrepareCare<N, M>(A, B, Q, R, G, Q_sym)) {
+    result.status = CareStatus::kInvalidInput;
+    result.detail = why;
+    return false;
+  }
+  return true;
+}
+
 /// X ← T⁻¹·X by Gauss–Jordan elimination with partial pivoting on the augmented row-major
 /// [T | X] (fixed size, full-row updates so every row operation is one vectorised loop).
 /// Why not Eigen's PartialPivLU::solve: for matrix right-hand sides it goes through the

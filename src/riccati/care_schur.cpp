@@ -138,12 +138,9 @@ CareResult<N> SolveCareSchur(const Eigen::Matrix<double, N, N>& A,
   constexpr int kLwork = kN2 * 40;
 
   CareResult<N> result;
-  result.method = CareMethod::kSchur;
   Mat G;
   Mat Q_sym;
-  if (const char* why = internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym)) {
-    result.status = CareStatus::kInvalidInput;
-    result.detail = why;
+  if (!internal::StartCare<N, M>(A, B, Q, R, CareMethod::kSchur, result, G, Q_sym)) {
     return result;
   }
 

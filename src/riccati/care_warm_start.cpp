@@ -3,8 +3,9 @@
 ///     P_{k+1} = P_k + ΔP_k,   A₀ᵀ·ΔP_k + ΔP_k·A₀ = −R(P_k),   R(P) = AᵀP + PA − PGP + Q.
 /// Newton's method (Kleinman 1968) uses A_k = A − G·P_k; with A₀ instead the error
 /// contracts by ≈ 2‖L₀⁻¹‖·‖G‖·‖P_k − P₀‖ per step instead of quadratically, which for
-/// consecutive SDRE steps (‖P − P₀‖/‖P‖ ≈ 1e-4) is 2–3 steps to rounding, each a pair of
-/// triangular solves and the residual the method has to compute anyway.
+/// consecutive SDRE steps (the controller's extrapolated guess is ≈ 6e-5 of ‖P‖ off in the
+/// nominal run) is 2–3 steps to rounding, each a pair of triangular solves and the residual
+/// the method has to compute anyway.
 /// When the observed rate exceeds kRefactoriseRate (a far guess) the operator is re-formed at
 /// the current iterate, i.e. a Newton step (Shamanskii's variant of Newton's method).
 /// Safeguards: the guess must be finite, L₀ not (nearly) singular, every step must contract
@@ -48,12 +49,9 @@ CareResult<N> SolveCareWarmStart(const Eigen::Matrix<double, N, N>& A,
                                  const CareOptions& options) {
   using Mat = internal::MatN<N>;
   CareResult<N> result;
-  result.method = CareMethod::kWarmStart;
   Mat G;
   Mat Q_sym;
-  if (const char* why = internal::PrepareCare<N, M>(A, B, Q, R, G, Q_sym)) {
-    result.status = CareStatus::kInvalidInput;
-    result.detail = why;
+  if (!internal::StartCare<N, M>(A, B, Q, R, CareMethod::kWarmStart, result, G, Q_sym)) {
     return result;
   }
   result.status = CareStatus::kNotConverged;

@@ -143,6 +143,7 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
       const control::ControlStep step = law(t, state);
       if (step.care_status != riccati::CareStatus::kSuccess) ++m.riccati_failures;
       if (step.care_fell_back) ++m.riccati_fallbacks;
+      if (step.care_warm_start_rejected) ++m.riccati_warm_start_rejections;
       m.max_riccati_residual = std::max(m.max_riccati_residual, step.care_relative_residual);
       applied = dynamics::ApplyCommandLimits(step.command, limits);
     }

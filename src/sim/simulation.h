@@ -87,6 +87,9 @@ struct RunMetrics {
   int control_steps = 0;
   int riccati_failures = 0;
   int riccati_fallbacks = 0;
+  /// Steps whose warm start (from the previous step's P) did not converge, so the solve started
+  /// cold: costs time, not accuracy (docs/sdre.md, "Warm start").
+  int riccati_warm_start_rejections = 0;
   double max_riccati_residual = 0.0;
 };
 

@@ -28,14 +28,20 @@ constexpr double kMaxThrustAxis = 15.0;     // [N] per C axis
 // Pure feedback: the grip point, left to drift by ≈ 0.13 m/s² at x = 0, stays this far away.
 constexpr double kStandingOffset = 0.05;    // [m]
 
+/// The closed loop from the nominal initial state, until confirmed capture or kCaptureDeadline.
+testing::ClosedLoopResult RunToDeadline(const dynamics::PlantModel& model,
+                                        const SdreSettings& settings) {
+  const dynamics::Plant plant(model);
+  const SdreController controller(model, settings);
+  ClosedLoopSettings cfg;
+  cfg.duration = kCaptureDeadline;
+  return RunClosedLoop(plant, controller, NominalInitialState(plant), cfg);
+}
+
 TEST(Capture, FullControllerCapturesTheNominalCase) {
   const dynamics::PlantModel model = NominalPlantModel();
   const dynamics::Plant plant(model);
-  const SdreController controller(model, DefaultSdreSettings(model));
-  ClosedLoopSettings cfg;
-  cfg.duration = kCaptureDeadline;
-  const testing::ClosedLoopResult r =
-      RunClosedLoop(plant, controller, NominalInitialState(plant), cfg);
+  const testing::ClosedLoopResult r = RunToDeadline(model, DefaultSdreSettings(model));
   std::printf("full controller: captured %d at %.1f s, peak |F_C,i| %.2f N (|F| %.2f N), "
               "peak |τ_w,i| %.3f N·m, peak |h_w| %.3f N·m·s, Δv %.2f m/s, CARE failures %d\n",
               r.captured ? 1 : 0, r.capture_time, r.peak_thrust_axis, r.peak_thrust_norm,
@@ -62,11 +68,7 @@ TEST(Capture, WithoutMisalignmentTheWheelsEndAtTheDebrisMomentum) {
   dynamics::PlantModel model = NominalPlantModel();
   model.chaser.thrust_offset_C.setZero();
   const dynamics::Plant plant(model);
-  const SdreController controller(model, DefaultSdreSettings(model));
-  ClosedLoopSettings cfg;
-  cfg.duration = kCaptureDeadline;
-  const testing::ClosedLoopResult r =
-      RunClosedLoop(plant, controller, NominalInitialState(plant), cfg);
+  const testing::ClosedLoopResult r = RunToDeadline(model, DefaultSdreSettings(model));
   ASSERT_TRUE(r.captured);
   const double bound = (model.chaser.inertia_C * NominalInitialState(plant).w_DI_D).norm();
   // At capture the relative rate is < 0.05 deg/s: |Δh| ≤ |I_C|·0.05 deg/s ≈ 2e-3 N·m·s.
@@ -78,14 +80,9 @@ TEST(Capture, WithoutMisalignmentTheWheelsEndAtTheDebrisMomentum) {
 
 TEST(Capture, PureFeedbackLeavesAStandingOffset) {
   const dynamics::PlantModel model = NominalPlantModel();
-  const dynamics::Plant plant(model);
   SdreSettings settings = DefaultSdreSettings(model);
   settings.feedforward = false;
-  const SdreController controller(model, settings);
-  ClosedLoopSettings cfg;
-  cfg.duration = kCaptureDeadline;
-  const testing::ClosedLoopResult r =
-      RunClosedLoop(plant, controller, NominalInitialState(plant), cfg);
+  const testing::ClosedLoopResult r = RunToDeadline(model, settings);
   std::printf("pure feedback: captured %d, last 10%%: grip distance in [%.3f, %.3f] m, "
               "attitude %.3f deg, rate %.4f deg/s\n",
               r.captured ? 1 : 0, r.tail_min_distance, r.tail_max_distance,
@@ -102,15 +99,10 @@ TEST(Capture, WarmStartedRiccatiReproducesTheColdRun) {
   // quantity if every step's difference added up; 1e-9 leaves margin.
   constexpr double kRelativeAgreement = 1e-9;
   const dynamics::PlantModel model = NominalPlantModel();
-  const dynamics::Plant plant(model);
   SdreSettings cold_settings = DefaultSdreSettings(model);
   cold_settings.warm_start = false;
-  const SdreController warm(model, DefaultSdreSettings(model));
-  const SdreController cold(model, cold_settings);
-  ClosedLoopSettings cfg;
-  cfg.duration = kCaptureDeadline;
-  const testing::ClosedLoopResult w = RunClosedLoop(plant, warm, NominalInitialState(plant), cfg);
-  const testing::ClosedLoopResult c = RunClosedLoop(plant, cold, NominalInitialState(plant), cfg);
+  const testing::ClosedLoopResult w = RunToDeadline(model, DefaultSdreSettings(model));
+  const testing::ClosedLoopResult c = RunToDeadline(model, cold_settings);
   ASSERT_TRUE(w.captured);
   ASSERT_TRUE(c.captured);
   EXPECT_EQ(w.capture_time, c.capture_time);

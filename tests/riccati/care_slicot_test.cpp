@@ -62,6 +62,36 @@ struct Worst {
   }
 };
 
+/// The three entry points on one instance, each checked against the oracle; the worst values
+/// are kept per method. Returns SolveCare's result (which method it took depends on the family).
+struct AllMethods {
+  Worst schur;
+  Worst doubling;
+  Worst care;
+  CareResult<12> Check(const std::string& tag, const CareInstance& c,
+                       const Eigen::Matrix<double, 12, 12>& P_oracle,
+                       double max_residual = testing::kMaxRelativeResidual) {
+    const CareResult<12> r_schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Schur" + tag, c.A, c.B, c.Q, c.R, r_schur, P_oracle,
+                                     testing::kOracleRelativeDifference, max_residual);
+    const CareResult<12> r_doubling = SolveCareDoubling<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("Doubling" + tag, c.A, c.B, c.Q, c.R, r_doubling,
+                                     P_oracle, testing::kOracleRelativeDifference, max_residual);
+    const CareResult<12> r_care = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
+    ExpectStabilisingSolution<12, 6>("SolveCare" + tag, c.A, c.B, c.Q, c.R, r_care, P_oracle,
+                                     testing::kOracleRelativeDifference, max_residual);
+    schur.Add(r_schur, P_oracle);
+    doubling.Add(r_doubling, P_oracle);
+    care.Add(r_care, P_oracle);
+    return r_care;
+  }
+  void Print(const std::string& family) const {
+    schur.Print((family + ": SolveCareSchur").c_str());
+    doubling.Print((family + ": SolveCareDoubling").c_str());
+    care.Print((family + ": SolveCare").c_str());
+  }
+};
+
 TEST(CareSlicot, OracleReproducesSb02mdDocumentedExample) {
   testing::SlicotCare slicot(2, 1);
   Eigen::MatrixXd A(2, 2);
@@ -83,36 +113,21 @@ TEST(CareSlicot, OracleReproducesSb02mdDocumentedExample) {
 
 TEST(CareSlicot, RandomSdreInstances) {
   testing::SlicotCare slicot(12, 6);
-  Worst schur;
-  Worst doubling;
-  Worst care;
+  AllMethods methods;
   for (int index = 0; index < kRandomInstances; ++index) {
     const CareInstance c = testing::MakeSdreInstance(kSeed, index);
     const Eigen::Matrix<double, 12, 12> P_oracle = SlicotSolution(slicot, c);
-    const std::string tag = " random instance " + std::to_string(index);
-    const CareResult<12> r_schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("Schur" + tag, c.A, c.B, c.Q, c.R, r_schur, P_oracle);
-    const CareResult<12> r_doubling = SolveCareDoubling<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("Doubling" + tag, c.A, c.B, c.Q, c.R, r_doubling,
-                                     P_oracle);
-    const CareResult<12> r_care = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("SolveCare" + tag, c.A, c.B, c.Q, c.R, r_care, P_oracle);
+    const CareResult<12> r_care =
+        methods.Check(" random instance " + std::to_string(index), c, P_oracle);
     EXPECT_EQ(r_care.method, CareMethod::kDoubling);
-    schur.Add(r_schur, P_oracle);
-    doubling.Add(r_doubling, P_oracle);
-    care.Add(r_care, P_oracle);
   }
   std::printf("random: SB02OD max residual = %.2e\n", g_worst_oracle_residual);
-  schur.Print("random: SolveCareSchur");
-  doubling.Print("random: SolveCareDoubling");
-  care.Print("random: SolveCare");
+  methods.Print("random");
 }
 
 TEST(CareSlicot, NearEquilibriumInstancesWithRepeatedEigenvalues) {
   testing::SlicotCare slicot(12, 6);
-  Worst schur;
-  Worst doubling;
-  Worst care;
+  AllMethods methods;
   const double perturbations[] = {0.0, 1e-12, 1e-9, 1e-6};
   for (int index = 0; index < kNearEquilibriumInstances; ++index) {
     const double perturbation = perturbations[index % 4];
@@ -124,32 +139,19 @@ TEST(CareSlicot, NearEquilibriumInstancesWithRepeatedEigenvalues) {
     const std::string tag = " near-equilibrium instance " + std::to_string(index) +
                             " (perturbation " + std::to_string(perturbation) + ", coupled " +
                             std::to_string(coupled) + ", orbital " + std::to_string(orbital) + ")";
-    const CareResult<12> r_schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("Schur" + tag, c.A, c.B, c.Q, c.R, r_schur, P_oracle);
-    const CareResult<12> r_doubling = SolveCareDoubling<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("Doubling" + tag, c.A, c.B, c.Q, c.R, r_doubling,
-                                     P_oracle);
-    const CareResult<12> r_care = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("SolveCare" + tag, c.A, c.B, c.Q, c.R, r_care, P_oracle);
+    const CareResult<12> r_care = methods.Check(tag, c, P_oracle);
     EXPECT_EQ(r_care.method, coupled ? CareMethod::kDoubling : CareMethod::kBlockSplit);
-    schur.Add(r_schur, P_oracle);
-    doubling.Add(r_doubling, P_oracle);
-    care.Add(r_care, P_oracle);
   }
   std::printf("near equilibrium: SB02OD max residual (all so far) = %.2e\n",
               g_worst_oracle_residual);
-  schur.Print("near equilibrium: SolveCareSchur");
-  doubling.Print("near equilibrium: SolveCareDoubling");
-  care.Print("near equilibrium: SolveCare");
+  methods.Print("near equilibrium");
 }
 
 TEST(CareSlicot, ProjectWeightsLargeP) {
   // R_F = 100 (src/control/sdre_weights.h): ‖P‖ up to ≈ 1e5. Agreement with SB02OD and a
   // rounding-level normalized residual are asserted; the relative residual is reported.
   testing::SlicotCare slicot(12, 6);
-  Worst doubling;
-  Worst care;
-  Worst schur;
+  AllMethods methods;
   double worst_oracle = 0.0;
   for (int index = 0; index < kProjectWeightInstances; ++index) {
     CareInstance c = testing::MakeSdreInstance(kSeed + 1, index, 100.0, 100.0);
@@ -158,27 +160,11 @@ TEST(CareSlicot, ProjectWeightsLargeP) {
     const Eigen::Matrix<double, 12, 12> P_oracle = SlicotSolution(slicot, c);
     worst_oracle = std::max(
         worst_oracle, testing::IndependentResidual<12, 6>(c.A, c.B, c.Q, c.R, P_oracle));
-    const std::string tag = " project-weight instance " + std::to_string(index);
-    const CareResult<12> r_schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("Schur" + tag, c.A, c.B, c.Q, c.R, r_schur, P_oracle,
-                                     testing::kOracleRelativeDifference,
-                                     kProjectWeightRelativeResidual);
-    const CareResult<12> r_doubling = SolveCareDoubling<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("Doubling" + tag, c.A, c.B, c.Q, c.R, r_doubling,
-                                     P_oracle, testing::kOracleRelativeDifference,
-                                     kProjectWeightRelativeResidual);
-    const CareResult<12> r_care = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("SolveCare" + tag, c.A, c.B, c.Q, c.R, r_care, P_oracle,
-                                     testing::kOracleRelativeDifference,
-                                     kProjectWeightRelativeResidual);
-    schur.Add(r_schur, P_oracle);
-    doubling.Add(r_doubling, P_oracle);
-    care.Add(r_care, P_oracle);
+    methods.Check(" project-weight instance " + std::to_string(index), c, P_oracle,
+                  kProjectWeightRelativeResidual);
   }
   std::printf("R_F = 100: SB02OD max relative residual = %.2e\n", worst_oracle);
-  schur.Print("R_F = 100: SolveCareSchur");
-  doubling.Print("R_F = 100: SolveCareDoubling");
-  care.Print("R_F = 100: SolveCare");
+  methods.Print("R_F = 100");
 }
 
 TEST(CareSlicot, Sb02mdAgreesWithSb02odOnRandomInstances) {

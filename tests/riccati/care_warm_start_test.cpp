@@ -190,7 +190,8 @@ TEST(CareWarmStart, NonStabilisingSolutionIsRejectedNeverReturned) {
   EXPECT_NEAR(solved.P(0, 0), 1.0 + std::sqrt(2.0), 1e-14);
 
   // The anti-stabilising solution itself as the guess: zero residual, still rejected.
-  const Eigen::Matrix<double, 1, 1> anti = Eigen::Matrix<double, 1, 1>::Constant(1.0 - std::sqrt(2.0));
+  const Eigen::Matrix<double, 1, 1> anti =
+      Eigen::Matrix<double, 1, 1>::Constant(1.0 - std::sqrt(2.0));
   EXPECT_FALSE((SolveCareWarmStart<1, 1>(one, one, one, one, anti).ok()));
 }
 

@@ -45,6 +45,9 @@ TEST(ClosedLoop, FullControllerCapturesTheNominalCase) {
   EXPECT_TRUE(run.metrics.captured);
   EXPECT_LT(run.metrics.capture_time, 600.0);
   EXPECT_EQ(run.metrics.riccati_failures, 0);
+  // Every step after the first started from the previous step's P, and every warm start
+  // converged (the extrapolated guess is ≈ 6e-5 of ‖P‖ off: docs/sdre.md).
+  EXPECT_EQ(run.metrics.riccati_warm_start_rejections, 0);
   // Every Riccati solve met the solver's acceptance residual.
   EXPECT_LT(run.metrics.max_riccati_residual, 1e-10);
   std::cout << "nominal: captured at " << run.metrics.capture_time << " s, peak |h_w| "
