@@ -22,7 +22,6 @@ class SymmetricLyapunovOperator {
  public:
   static constexpr int kUnknowns = N * (N + 1) / 2;
   using Mat = Eigen::Matrix<double, N, N>;
-  using Vec = Eigen::Matrix<double, kUnknowns, 1>;
 
   /// Builds and factorises L for this A. pivot_ratio() tells how well it went.
   explicit SymmetricLyapunovOperator(const Mat& A) {

@@ -69,6 +69,24 @@ TEST(SpectralAbscissa, MatchesEigenSolverOnRandomDenseMatrices) {
 // and 2×2 rotation-scaling blocks [a b; −b a] (eigenvalues a ± ib), including repeated real
 // parts and a double real eigenvalue (non-defective). The exact abscissa is known; the error
 // is rounding of a cond-1 similarity: ≤ 1e-13·‖X‖ (≈ 450 ε).
+TEST(SpectralAbscissa, ScalesWithTheMatrixOverTheWholeExponentRange) {
+  // Scaling by a power of two is exact, so abscissa(s·X) = s·abscissa(X) up to the QR's own
+  // rounding. At s = 2^±505 (≈ 1e∓152) the reflector vectors leave [kSafeMin, kSafeMax] and
+  // are rescaled (EISPACK's path) while the shift products (≈ s²) stay normal numbers; at s = 1
+  // they are used unscaled; both must give the same answer to the backward-error bound of the
+  // random dense test (1e-11·‖X‖ relative to the scale).
+  SplitMix64 rng(4242);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Matrix<double, 6, 6> X = RandomMatrix<6>(rng);
+    const double reference = ReferenceAbscissa<6>(X);
+    for (const double scale : {std::ldexp(1.0, -505), 1.0, std::ldexp(1.0, 505)}) {
+      const double abscissa = internal::SpectralAbscissa<6>(Eigen::Matrix<double, 6, 6>(scale * X));
+      EXPECT_LE(std::abs(abscissa / scale - reference), 1e-11 * X.norm())
+          << "trial " << trial << ", scale " << scale;
+    }
+  }
+}
+
 TEST(SpectralAbscissa, RecoversKnownSpectraWithComplexPairsAndRepeats) {
   SplitMix64 rng(21);
   for (int trial = 0; trial < 200; ++trial) {
