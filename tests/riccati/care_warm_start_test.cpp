@@ -35,8 +35,9 @@ constexpr int kInstances = 120;
 /// Relative error of the perturbed guesses: larger than one SDRE step's change of P
 /// (≈ 2e-3 nominal without extrapolation), so the test is harder than the use.
 constexpr double kGuessError = 1e-2;
-/// Chord steps from a 1e-2 guess: the contraction rate is ∝ the guess error (≈ 1e-2 here),
-/// so ≈ 14/2 steps reach 1e-14; 8 is the solver's default limit.
+/// Steps from a 1e-2 guess: the chord rate is ∝ the guess error (≈ 2e-2 here), so after the
+/// second step the operator is re-formed and Newton converges in 2–4 more (≤ 6 seen); 8 is the
+/// solver's default limit, so this bounds "converged" rather than a count.
 constexpr int kMaxStepsFromPerturbedGuess = 8;
 /// Lyapunov solves: the operator's condition number is ≤ ≈ 1e2 for the shifted random
 /// matrices below, so two backward-stable solutions agree to ≈ 1e2·n²·ε; 1e-12 leaves margin.
