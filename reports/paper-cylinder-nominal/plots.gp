@@ -6,7 +6,7 @@ set key outside right top
 set xlabel 't [s]'
 
 set output 'quaternion.png'
-set title "paper-cylinder-nominal: Relative attitude q_{CD} (vector part) (cf. paper Fig. 3)" noenhanced
+set title "paper-cylinder-nominal: Relative attitude q_CD (vector part) (cf. paper Fig. 3)" noenhanced
 set ylabel 'q_{CD} [-]'
 unset arrow
 unset label
@@ -15,7 +15,7 @@ plot 'trajectory.csv' using (column("t")):(column("q_CD_1")) with lines lw 2 tit
      'trajectory.csv' using (column("t")):(column("q_CD_3")) with lines lw 2 title 'q_3'
 
 set output 'relative_rate.png'
-set title "paper-cylinder-nominal: Relative angular velocity w_{CD} in D (cf. paper Fig. 4)" noenhanced
+set title "paper-cylinder-nominal: Relative angular velocity w_CD in D (cf. paper Fig. 4)" noenhanced
 set ylabel 'w_{CD} [deg/s]'
 unset arrow
 unset label
@@ -52,7 +52,7 @@ plot 'trajectory.csv' using (column("t")):(column("F_C_x")) with lines lw 2 titl
      'trajectory.csv' using (column("t")):(column("F_C_z")) with lines lw 2 title 'F_z'
 
 set output 'docking_position.png'
-set title "paper-cylinder-nominal: Docking-point offset r_{pts} in O (cf. paper Fig. 7)" noenhanced
+set title "paper-cylinder-nominal: Docking-point offset r_pts in O (cf. paper Fig. 7)" noenhanced
 set ylabel 'r_{pts} [m]'
 unset arrow
 unset label
@@ -61,7 +61,7 @@ plot 'trajectory.csv' using (column("t")):(column("r_pts_O_x")) with lines lw 2 
      'trajectory.csv' using (column("t")):(column("r_pts_O_z")) with lines lw 2 title 'r_z'
 
 set output 'docking_velocity.png'
-set title "paper-cylinder-nominal: Docking-point relative velocity v_{pts} in O (cf. paper Fig. 8)" noenhanced
+set title "paper-cylinder-nominal: Docking-point relative velocity v_pts in O (cf. paper Fig. 8)" noenhanced
 set ylabel 'v_{pts} [m/s]'
 unset arrow
 unset label

@@ -70,20 +70,22 @@ std::vector<std::string> PlotSimulation(const std::string& directory, const std:
                                         std::optional<double> wheel_momentum_limit,
                                         std::string* warning) {
   const std::string deg = "*180/pi";
+  // Titles are drawn noenhanced (the study's name may hold '_' or '^'), so they are plain text;
+  // the axis labels use gnuplot's enhanced subscripts.
   std::vector<Figure> figures = {
-      {"quaternion.png", "Relative attitude q_{CD} (vector part) (cf. paper Fig. 3)", "q_{CD} [-]",
+      {"quaternion.png", "Relative attitude q_CD (vector part) (cf. paper Fig. 3)", "q_{CD} [-]",
        {{Parenthesised(Column("q_CD_1")), "q_1"}, {Parenthesised(Column("q_CD_2")), "q_2"},
         {Parenthesised(Column("q_CD_3")), "q_3"}}, ""},
-      {"relative_rate.png", "Relative angular velocity w_{CD} in D (cf. paper Fig. 4)",
+      {"relative_rate.png", "Relative angular velocity w_CD in D (cf. paper Fig. 4)",
        "w_{CD} [deg/s]", Xyz("w_CD_D", "w", deg), ""},
       {"wheel_momentum.png", "Reaction-wheel momentum h_w in C (cf. paper Fig. 5)",
        "h_w [N m s]", Xyz("h_w_C", "h"), ""},
       {"wheel_torque.png", "Wheel torque command tau_w in C", "tau_w [N m]",
        Xyz("tau_w_C", "tau"), ""},
       {"thrust.png", "Thrust F in C (cf. paper Fig. 6)", "F [N]", Xyz("F_C", "F"), ""},
-      {"docking_position.png", "Docking-point offset r_{pts} in O (cf. paper Fig. 7)",
+      {"docking_position.png", "Docking-point offset r_pts in O (cf. paper Fig. 7)",
        "r_{pts} [m]", Xyz("r_pts_O", "r"), ""},
-      {"docking_velocity.png", "Docking-point relative velocity v_{pts} in O (cf. paper Fig. 8)",
+      {"docking_velocity.png", "Docking-point relative velocity v_pts in O (cf. paper Fig. 8)",
        "v_{pts} [m/s]", Xyz("v_pts_O", "v"), ""},
   };
   // |h_w| beside its components, and the envelope when there is one.
