@@ -177,7 +177,8 @@ TEST(CareWarmStart, ExactGuessNeedsAtMostTwoSteps) {
 
 TEST(CareWarmStart, NonStabilisingSolutionIsRejectedNeverReturned) {
   // Scalar a = b = q = r = 1: 2p − p² + 1 = 0 has p = 1 ± √2; only 1 + √2 gives a − p < 0.
-  // From the guess 0 (A₀ = a unstable) the chord steps p ← (p² − 1)/2 contract to 1 − √2.
+  // From the guess 0 (A₀ = a unstable) the chord steps p ← (p² − 1)/2 contract (rate ≈ 0.4,
+  // so the operator is re-formed: Newton) to 1 − √2.
   const Eigen::Matrix<double, 1, 1> one = Eigen::Matrix<double, 1, 1>::Ones();
   const Eigen::Matrix<double, 1, 1> zero = Eigen::Matrix<double, 1, 1>::Zero();
   const CareResult<1> warm = SolveCareWarmStart<1, 1>(one, one, one, one, zero);
