@@ -247,18 +247,18 @@ sim::ControlLaw MakeControlLaw(const SimulationSpec& spec, const dynamics::Plant
       // failed solve reuses. Each run builds its own law, so this state is never shared between
       // threads; a law called again from an earlier time (a new run with the same law) forgets
       // it, so every run starts cold and its numbers do not depend on what ran before.
-      auto previous = std::make_shared<control::ControlStep>();
-      auto previous_t = std::make_shared<double>(0.0);
-      auto has_previous = std::make_shared<bool>(false);
-      return [controller, previous, previous_t, has_previous](double t,
-                                                              const dynamics::PlantState& state) {
-        if (*has_previous && !(t > *previous_t)) *has_previous = false;
-        control::ControlStep step =
-            controller->Compute(t, state, *has_previous ? previous.get() : nullptr);
-        *previous = step;
-        *previous_t = t;
-        *has_previous = true;
-        return step;
+      struct LastStep {
+        control::ControlStep step;
+        double t = 0.0;
+        bool valid = false;
+      };
+      auto last = std::make_shared<LastStep>();
+      return [controller, last](double t, const dynamics::PlantState& state) {
+        if (last->valid && !(t > last->t)) last->valid = false;
+        last->step = controller->Compute(t, state, last->valid ? &last->step : nullptr);
+        last->t = t;
+        last->valid = true;
+        return last->step;
       };
     }
   }
