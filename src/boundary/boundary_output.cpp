@@ -269,16 +269,17 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
     }
     // Figure 1: ω_crit against coordinate j.
     const std::string f1 = "boundary_" + c.name + ".png";
-    gp << "\nset output '" << f1 << "'\nset title \"" << s.name << ": critical spin against "
-       << c.name << "\" noenhanced\nset xlabel '" << c.name << "' noenhanced\nset ylabel "
+    gp << "\nset output '" << f1 << "'\n"
+       << report::GnuplotTitle(s.name + ": critical spin against " + c.name) << "set xlabel "
+       << report::GnuplotLiteral(c.name) << " noenhanced\nset ylabel "
        << "'omega_{crit} [deg/s]'\nunset arrow\nunset object\nset arrow from graph 0, first "
        << Num(bound) << " to graph 1, first " << Num(bound)
        << " nohead dt 2 lw 2 lc rgb 'red'\nplot 'boundary_points.dat' using " << pcol << ":" << wcol
        << " with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points (root search)'";
     if (run.fit) {
       for (int q = 0; q < (other >= 0 ? slices : 1); ++q) {
-        gp << ", \\\n  'slice_" << c.name << ".dat' using 1:" << q + 2 << " with lines lw 2 title '"
-           << slice_titles[q] << "' noenhanced";
+        gp << ", \\\n  'slice_" << c.name << ".dat' using 1:" << q + 2 << " with lines lw 2 title "
+           << report::GnuplotLiteral(slice_titles[q]) << " noenhanced";
       }
     }
     gp << ", \\\n  NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = "
@@ -287,10 +288,11 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
 
     // Figure 2: acceptable area in the (spin, coordinate j) plane (paper Fig. 9).
     const std::string f2 = "acceptable_" + c.name + ".png";
-    gp << "\nset output '" << f2 << "'\nset title \"" << s.name
-       << ": acceptable area (worst case does not saturate), cf. paper Fig. 9\" noenhanced\n"
-       << "set xlabel 'debris spin |w_{DI}| [deg/s]'\nset ylabel '" << c.name
-       << "' noenhanced\nunset arrow\nset arrow from first " << Num(bound) << ", graph 0 to first "
+    gp << "\nset output '" << f2 << "'\n"
+       << report::GnuplotTitle(s.name +
+                               ": acceptable area (worst case does not saturate), cf. paper Fig. 9")
+       << "set xlabel 'debris spin |w_{DI}| [deg/s]'\nset ylabel " << report::GnuplotLiteral(c.name)
+       << " noenhanced\nunset arrow\nset arrow from first " << Num(bound) << ", graph 0 to first "
        << Num(bound) << ", graph 1 nohead dt 2 lw 2 lc rgb 'red'\n";
     if (b.reference_spin_deg_s) {
       gp << "set arrow from first " << Num(*b.reference_spin_deg_s) << ", graph 0 to first "
@@ -321,8 +323,8 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
       gp << "'acceptable_" << c.name << ".dat' using 1:2 with filledcurves closed fs transparent "
          << "solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)'";
       for (int q = 0; q < (other >= 0 ? slices : 1); ++q) {
-        gp << ", \\\n  'slice_" << c.name << ".dat' using " << q + 2 << ":1 with lines lw 2 title '"
-           << slice_titles[q] << "' noenhanced";
+        gp << ", \\\n  'slice_" << c.name << ".dat' using " << q + 2 << ":1 with lines lw 2 title "
+           << report::GnuplotLiteral(slice_titles[q]) << " noenhanced";
       }
       first = false;
     }
@@ -330,8 +332,9 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
        << " with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points'";
     gp << ", \\\n  NaN with lines dt 2 lw 2 lc rgb 'red' title 'physical bound H_{max}/λ_{max}(I_C)'";
     if (b.reference_spin_deg_s) {
-      gp << ", \\\n  NaN with lines dt 4 lw 2 lc rgb 'blue' title '" << b.reference_label << ": "
-         << Num(*b.reference_spin_deg_s) << " deg/s' noenhanced";
+      gp << ", \\\n  NaN with lines dt 4 lw 2 lc rgb 'blue' title "
+         << report::GnuplotLiteral(b.reference_label + ": " + Num(*b.reference_spin_deg_s) + " deg/s")
+         << " noenhanced";
     }
     gp << "\nset autoscale\n";
     files.push_back(f2);
@@ -357,9 +360,10 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
       grid << "\n";
     }
     write("surface_grid.dat", grid.str());
-    gp << "\nset output 'boundary_surface.png'\nset title \"" << s.name
-       << ": fitted omega_{crit} [deg/s] (contours), boundary points\" noenhanced\nset xlabel '"
-       << c0.name << "' noenhanced\nset ylabel '" << c1.name << "' noenhanced\nunset arrow\n"
+    gp << "\nset output 'boundary_surface.png'\n"
+       << report::GnuplotTitle(s.name + ": fitted omega_{crit} [deg/s] (contours), boundary points")
+       << "set xlabel " << report::GnuplotLiteral(c0.name) << " noenhanced\nset ylabel "
+       << report::GnuplotLiteral(c1.name) << " noenhanced\nunset arrow\n"
        << "set view map\nset contour base\nset cntrparam levels auto 10\nset cntrlabel onecolor "
           "format '%.1f'\nset pm3d at b\nset palette rgbformulae 33,13,10\nset cblabel "
           "'omega_{crit} [deg/s]'\nunset key\n"

@@ -106,8 +106,8 @@ std::string PlotBestSoFar(const std::string& dir, const std::string& title,
   WriteFileAtomically((fs::path(dir) / "best_so_far.dat").string(), dat.str());
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1000,600 enhanced font 'DejaVu Sans,11'\nset grid\n"
-     << "set key bottom right\nset output 'best_so_far.png'\nset title \"" << title
-     << ": worst case found so far\" noenhanced\nset xlabel 'evaluations (simulations)'\n"
+     << "set key bottom right\nset output 'best_so_far.png'\n"
+     << report::GnuplotTitle(title + ": worst case found so far") << "set xlabel 'evaluations (simulations)'\n"
      // Above the runaway cap the objective ranks runaways by time (search/worst_case.h).
      << "set ylabel 'objective: peak demanded |h_w|, or cap (2 - t_{cap}/T) for a runaway "
         "[N m s]'\n"
@@ -240,8 +240,8 @@ int RunDesign(const study::Study& s, const std::string& dir, const RunOptions& o
   WriteFileAtomically((fs::path(dir) / "design_curve.dat").string(), dat.str());
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1000,600 enhanced font 'DejaVu Sans,11'\nset grid\n"
-     << "set logscale x\nset key top right\nset output 'design_curve.png'\nset title \"" << s.name
-     << ": worst-case peak wheel momentum against R_wheel\" noenhanced\n"
+     << "set logscale x\nset key top right\nset output 'design_curve.png'\n"
+     << report::GnuplotTitle(s.name + ": worst-case peak wheel momentum against R_wheel")
      << "set xlabel 'R_wheel (R~)'\nset ylabel 'worst-case peak demanded |h_w| [N m s]'\n"
      << "plot 'design_curve.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#d7191c' title "
         "'worst case', \\\n     '-' using 1:2 with points pt 9 ps 2 lc rgb 'black' title 'R*'\n"
@@ -297,8 +297,8 @@ int RunSizing(const study::Study& s, const std::string& dir, const RunOptions& o
   if (!z.table.empty()) {
     std::ostringstream gp;
     gp << "set terminal pngcairo size 1000,600 enhanced font 'DejaVu Sans,11'\nset grid\n"
-       << "set key top left\nset output 'sizing.png'\nset title \"" << s.name
-       << ": required wheel momentum against the largest debris spin\" noenhanced\n"
+       << "set key top left\nset output 'sizing.png'\n"
+       << report::GnuplotTitle(s.name + ": required wheel momentum against the largest debris spin")
        << "set xlabel 'largest debris spin [deg/s]'\nset ylabel 'H_{max} [N m s]'\n"
        << "plot 'sizing_table.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#d7191c' title "
           "'required (worst case)', \\\n     'sizing_table.dat' using 1:3 with linespoints lw 2 "

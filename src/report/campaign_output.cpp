@@ -109,8 +109,8 @@ std::vector<std::string> PlotCampaign(const std::string& directory, const std::s
      << "set key outside right top\n";
   std::vector<std::string> files;
   // Peak per case against H_max (Figs. 10, 11, 15, 16).
-  gp << "\nset output 'peak_wheel_momentum_cases.png'\nset title \"" << title
-     << ": peak wheel momentum per case (cf. paper Figs. 10, 11, 15, 16)\" noenhanced\n"
+  gp << "\nset output 'peak_wheel_momentum_cases.png'\n"
+     << GnuplotTitle(title + ": peak wheel momentum per case (cf. paper Figs. 10, 11, 15, 16)")
      << "set xlabel 'case'\nset ylabel 'peak |h_w| [N m s]'\nplot " << with_x("1")
      << ", \\\n     'campaign_cases.dat' using 1:4 with steps lw 2 dt 2 lc rgb 'black' title "
         "'H_{max}'\n";
@@ -118,17 +118,18 @@ std::vector<std::string> PlotCampaign(const std::string& directory, const std::s
   for (std::size_t i = 0; i < components.size(); ++i) {
     const std::string file = "peak_vs_" + Safe(components[i].label) + ".png";
     const std::string x = "" + std::to_string(5 + i);
-    gp << "\nset output '" << file << "'\nset title \"" << title << ": peak wheel momentum vs "
-       << components[i].label << "\" noenhanced\nset xlabel '" << components[i].label
-       << "' noenhanced\nset ylabel 'peak |h_w| [N m s]'\nplot " << with_x(x)
+    gp << "\nset output '" << file << "'\n"
+       << GnuplotTitle(title + ": peak wheel momentum vs " + components[i].label) << "set xlabel "
+       << GnuplotLiteral(components[i].label) << " noenhanced\nset ylabel 'peak |h_w| [N m s]'\nplot " << with_x(x)
        << ", \\\n     'campaign_cases.dat' using " << x
        << ":4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'\n";
     files.push_back(file);
   }
   if (components.size() >= 2) {
-    gp << "\nset output 'feasible_plane.png'\nset title \"" << title
-       << ": feasible and infeasible cases\" noenhanced\nset xlabel '" << components[0].label
-       << "' noenhanced\nset ylabel '" << components[1].label << "' noenhanced\n"
+    gp << "\nset output 'feasible_plane.png'\n"
+       << GnuplotTitle(title + ": feasible and infeasible cases") << "set xlabel "
+       << GnuplotLiteral(components[0].label) << " noenhanced\nset ylabel "
+       << GnuplotLiteral(components[1].label) << " noenhanced\n"
        << "plot 'campaign_cases.dat' using 5:($2 == 1 ? $6 : NaN) with points pt 7 ps 0.8 lc rgb "
           "'#1a9641' title 'feasible', \\\n     'campaign_cases.dat' using 5:($2 == 0 ? $6 : NaN) "
           "with points pt 7 ps 0.8 lc rgb '#d7191c' title 'infeasible'\n";
@@ -138,9 +139,9 @@ std::vector<std::string> PlotCampaign(const std::string& directory, const std::s
     // The sweep curve (Fig. 17): the peak along the last varied axis (one curve when 1-D).
     const std::size_t last = components.size() - 1;
     const std::string x = std::to_string(5 + last);
-    gp << "\nset output 'sweep.png'\nset title \"" << title
-       << ": peak wheel momentum along the sweep (cf. paper Fig. 17)\" noenhanced\nset xlabel '"
-       << components[last].label << "' noenhanced\nset ylabel 'peak |h_w| [N m s]'\n"
+    gp << "\nset output 'sweep.png'\n"
+       << GnuplotTitle(title + ": peak wheel momentum along the sweep (cf. paper Fig. 17)")
+       << "set xlabel " << GnuplotLiteral(components[last].label) << " noenhanced\nset ylabel 'peak |h_w| [N m s]'\n"
        << "plot 'campaign_cases.dat' using " << x << ":3 with linespoints lw 2 pt 7 lc rgb "
           "'#2b83ba' title 'peak |h_w|', \\\n     'campaign_cases.dat' using " << x
        << ":4 with lines dt 2 lw 2 lc rgb 'black' title 'H_{max}', \\\n     " << with_x(x) << "\n";

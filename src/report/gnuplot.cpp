@@ -52,6 +52,25 @@ std::vector<Series> Xyz(const std::string& stem, const std::string& label,
 
 }  // namespace
 
+std::string GnuplotLiteral(std::string_view text) {
+  std::string out = "'";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      out += ' ';
+    } else if (c == '\'') {
+      out += "\u2019";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+std::string GnuplotTitle(std::string_view text) {
+  return "set title " + GnuplotLiteral(text) + " noenhanced\n";
+}
+
 std::string RunGnuplot(const std::string& directory, const std::string& script_name) {
   const std::string command = "cd " + Quote(directory) + " && gnuplot " + Quote(script_name) +
                               " > gnuplot.log 2>&1";
@@ -107,8 +126,8 @@ std::vector<std::string> PlotSimulation(const std::string& directory, const std:
         "'DejaVu Sans,11'\nset grid\nset key outside right top\nset xlabel 't [s]'\n";
   std::vector<std::string> files;
   for (const Figure& f : figures) {
-    gp << "\nset output '" << f.file << "'\nset title \"" << title << ": " << f.title
-       << "\" noenhanced\nset ylabel '" << f.ylabel << "'\nunset arrow\nunset label\n"
+    gp << "\nset output '" << f.file << "'\n" << GnuplotTitle(title + ": " + f.title)
+       << "set ylabel '" << f.ylabel << "'\nunset arrow\nunset label\n"
        << f.extra << "plot ";
     for (std::size_t i = 0; i < f.series.size(); ++i) {
       gp << (i ? ", \\\n     " : "") << "'trajectory.csv' using (" << Column("t") << "):"
@@ -118,8 +137,8 @@ std::vector<std::string> PlotSimulation(const std::string& directory, const std:
     files.push_back(f.file);
   }
   // 3-D relative trajectory: centre of mass and grip point (cf. paper Fig. 2).
-  gp << "\nset output 'trajectory_3d.png'\nset title \"" << title
-     << ": chaser relative to debris in O (cf. paper Fig. 2)\" noenhanced\n"
+  gp << "\nset output 'trajectory_3d.png'\n"
+     << GnuplotTitle(title + ": chaser relative to debris in O (cf. paper Fig. 2)")
      << "set xlabel 'x_O [m]'\nset ylabel 'y_O [m]'\nset zlabel 'z_O [m]' rotate parallel\n"
      << "set view 60, 30\nset xyplane relative 0\nsplot 'trajectory.csv' using (" << Column("r_CD_O_x") << "):("
      << Column("r_CD_O_y") << "):(" << Column("r_CD_O_z")

@@ -5,3 +5,6 @@ add_dependencies(cli_bad_input_test tumbledock)
 add_dependencies(cli_drift_study_test tumbledock)
 tumbledock_add_test(cli_html_report_test SOURCES html_report_browser_test.cpp DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_html_report_test tumbledock)
+# Hostile study text (names, labels) never executes through the figure scripts.
+tumbledock_add_test(cli_hostile_text_test SOURCES hostile_text_test.cpp DEPS nlohmann_json::nlohmann_json)
+add_dependencies(cli_hostile_text_test tumbledock)
