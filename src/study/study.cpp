@@ -52,6 +52,9 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
                                        : StudyKind::kSimulation;
   const std::string stem = file.empty() ? "study" : std::filesystem::path(file).stem().string();
   study.name = reader.String("/name", stem);
+  if (const std::string problem = StudyNameProblem(study.name); !problem.empty()) {
+    reader.AddIssue("/name", (reader.Has("/name") ? "" : "(taken from the file name) ") + problem);
+  }
   study.description = reader.String("/description", "");
   study.seed = static_cast<std::uint64_t>(
       reader.Integer("/seed", 1, Bounds{0.0, std::nullopt, 9.0e15}));
@@ -118,5 +121,23 @@ analysis::CaseFunction MakeCaseFunction(const Study& study) {
 }
 
 Study LoadStudy(const std::string& path) { return LoadStudyFromJson(ReadJsonFile(path), path); }
+
+std::string StudyNameProblem(const std::string& name) {
+  const std::string rule =
+      ": a study name becomes the output folder reports/<name>, so it must be one folder "
+      "name: no '/' or '\\', no control characters, not '.' or '..' (e.g. \"my-study_2\")";
+  if (name.empty()) return "is empty" + rule;
+  if (name.size() > kMaxStudyNameLength) {
+    return "is " + std::to_string(name.size()) + " bytes long, more than " +
+           std::to_string(kMaxStudyNameLength) + rule;
+  }
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '/' || c == '\\') return std::string("holds '") + c + "'" + rule;
+    if (u < 0x20 || u == 0x7f) return "holds the control character " + std::to_string(u) + rule;
+  }
+  if (name.find_first_not_of('.') == std::string::npos) return "is '" + name + "'" + rule;
+  return "";
+}
 
 }  // namespace tumbledock::study

@@ -47,6 +47,13 @@ struct Study {
   }
 };
 
+/// Why `name` cannot be a study name, or "" when it can. A name becomes the default output folder
+/// reports/<name> and the prefix of part folders, so it must be one harmless path component: at
+/// most kMaxStudyNameLength bytes, no '/' or '\\', no control character (NUL, newline, ...), not
+/// made of dots only ("." and ".." would name the reports folder or its parent).
+std::string StudyNameProblem(const std::string& name);
+inline constexpr std::size_t kMaxStudyNameLength = 128;
+
 /// The case function of a campaign study: its parameters applied to the base simulation, run.
 analysis::CaseFunction MakeCaseFunction(const Study& study);
 

@@ -56,6 +56,29 @@ INSTANTIATE_TEST_SUITE_P(Gallery, BadStudyTest, ::testing::ValuesIn(Gallery()),
                            return name;
                          });
 
+// Without --out the output folder is reports/<name> beside the study's studies/ folder; a name
+// that is a path must be refused before anything is written, never followed out of reports/.
+TEST(CommandLine, StudyNameThatIsAPathWritesNothingAnywhere) {
+  const std::filesystem::path root = FreshDir("name-escape");
+  std::filesystem::create_directories(root / "repo" / "studies");
+  const std::vector<std::pair<std::string, std::filesystem::path>> names = {
+      {"../../escaped-up", root / "escaped-up"},          // reports/../../x = root/x
+      {(root / "escaped-abs").string(), root / "escaped-abs"},
+      {"..", root / "repo"},                               // reports/.. = the repository root
+  };
+  for (const auto& [name, target] : names) {
+    const std::filesystem::path study = root / "repo" / "studies" / "s.json";
+    std::ofstream(study) << nlohmann::json{{"schema_version", 1}, {"kind", "simulation"},
+                                           {"name", name}, {"simulation", {{"duration_s", 5}}}}
+                                .dump();
+    const ToolResult r = RunTool("run '" + study.string() + "' --quiet");
+    EXPECT_EQ(r.exit_code, 2) << name << "\n" << r.output;
+    EXPECT_NE(r.output.find("/name"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(target / "report.json")) << name;
+    EXPECT_FALSE(std::filesystem::exists(root / "repo" / "reports")) << name;
+  }
+}
+
 TEST(CommandLine, UnknownOptionIsInvalidInput) {
   EXPECT_EQ(RunTool("run --no-such-flag").exit_code, 2);
   EXPECT_EQ(RunTool("frobnicate").exit_code, 2);
