@@ -152,6 +152,27 @@ std::vector<double> CaseSampler::UnitPoint(long index) const {
   return u;
 }
 
+std::vector<double> ShiftedSobolPoint(std::uint64_t seed, std::uint32_t stream, long index,
+                                      int dimensions) {
+  TUMBLEDOCK_CHECK(index >= 0 && dimensions > 0,
+                   "Sobol point " + std::to_string(index) + " in " + std::to_string(dimensions) + " dimensions");
+  std::vector<double> u(static_cast<std::size_t>(dimensions), 0.0);
+  if (index > 0) {
+    // As the sobol sampler: seed(k) yields point k + 1, so point i ≥ 1 is seed(i − 1).
+    boost::random::sobol engine(static_cast<std::size_t>(dimensions));
+    engine.seed(static_cast<boost::uint_least64_t>(index - 1));
+    for (int j = 0; j < dimensions; ++j) {
+      u[static_cast<std::size_t>(j)] = static_cast<double>(engine() >> 11) * kUnitSpacing;
+    }
+  }
+  for (int j = 0; j < dimensions; ++j) {
+    double& x = u[static_cast<std::size_t>(j)];
+    x += PhiloxUniform(seed, 0, static_cast<std::uint32_t>(j), stream);
+    if (x >= 1.0) x -= 1.0;
+  }
+  return u;
+}
+
 CaseParameters CaseSampler::Case(long index) const {
   TUMBLEDOCK_CHECK(index >= 0 && index < design_.cases,
                    "case " + std::to_string(index) + " of " + std::to_string(design_.cases));

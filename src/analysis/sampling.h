@@ -85,6 +85,16 @@ struct CaseParameters {
 /// Philox4x32-10 uniform in [0, 1) with 53 random bits, for (seed, counter words a, b, c).
 double PhiloxUniform(std::uint64_t seed, std::uint64_t a, std::uint32_t b, std::uint32_t c);
 
+/// Point `index` of a randomly shifted Sobol sequence in [0, 1)^dimensions (randomised quasi-Monte
+/// Carlo, Cranley–Patterson rotation): u_j = frac(s_j + v_ij), v_i the i-th point of Boost's
+/// Sobol sequence (point 0 the origin, as the sobol sampler above) and s_j = Philox(seed, 0, j,
+/// stream). The shift keeps the sequence's stratification (one point per dyadic stratum for the
+/// first 2^m points, modulo the wrap) and makes two streams or seeds give disjoint point sets, so
+/// a search seeded differently does not share its sample points. Depends on (seed, stream,
+/// index) only.
+std::vector<double> ShiftedSobolPoint(std::uint64_t seed, std::uint32_t stream, long index,
+                                      int dimensions);
+
 /// Maps the case index to its parameter values. Immutable after construction, so any number
 /// of threads may call Case() at once.
 class CaseSampler {

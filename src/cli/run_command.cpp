@@ -243,6 +243,7 @@ int Rerun(const RerunOptions& options) {
 int Run(const RunOptions& options) {
   const std::string path = ResolveStudyPath(options.study_path);
   const study::Study s = study::LoadStudy(path);
+  for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
   const std::string dir = options.out_dir.empty() ? DefaultOutDir(path, s.name) : options.out_dir;
   return RunStudy(s, path, dir, options);
 }
@@ -291,6 +292,7 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
 
 int Validate(const std::string& study_path, bool print_resolved) {
   const study::Study s = study::LoadStudy(study_path);
+  for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
   if (print_resolved) {
     std::cout << s.resolved.dump(2) << "\n";
   } else {

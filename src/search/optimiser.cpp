@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -19,6 +20,8 @@ using Clock = std::chrono::steady_clock;
 
 /// Philox stream of the random comparison (a word no other sampler of the project uses).
 constexpr std::uint32_t kRandomStream = 0x5EA4C0u;
+/// Philox stream of the screening sample's Sobol shift.
+constexpr std::uint32_t kScreeningStream = 0x5C4EE7u;
 /// Two polish starts closer than this (in box-normalised coordinates, Euclidean) are one start.
 constexpr double kDistinctStart = 0.05;
 /// First trust-region radius of a polish as a fraction of each box side: a polish refines the
@@ -157,6 +160,7 @@ double NormalisedDistance(const std::vector<double>& a, const std::vector<double
 const char* ToString(Phase phase) {
   switch (phase) {
     case Phase::kWarmStart: return "warm_start";
+    case Phase::kScreening: return "screening";
     case Phase::kGlobal: return "global";
     case Phase::kLocal: return "local";
     case Phase::kRandom: return "random";
@@ -253,6 +257,48 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
       stopped = true;
       reasons.push_back("warm start: stopped by the objective: " + r.stop_message);
     }
+  }
+
+  // Screening: a shifted Sobol sample, in parallel, combined in index order.
+  if (!stopped && s.screening > 0) {
+    std::vector<Run> runs(static_cast<std::size_t>(s.screening));
+    std::vector<std::exception_ptr> errors(runs.size());
+    // The first point (in index order) whose evaluation asks to stop: points after it are
+    // skipped, or dropped if a thread had already taken them, so the phase keeps exactly the
+    // points a one-thread run evaluates.
+    std::atomic<long> first_stop{s.screening};
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (long i = 0; i < s.screening; ++i) {
+      runs[i] = make_run(Phase::kScreening, 0);
+      if (i > first_stop.load()) continue;
+      try {
+        const std::vector<double> u =
+            analysis::ShiftedSobolPoint(options.seed, kScreeningStream, i, static_cast<int>(n));
+        std::vector<double> x(n);
+        for (std::size_t k = 0; k < n; ++k) x[k] = box.lower[k] + u[k] * (box.upper[k] - box.lower[k]);
+        EvaluateAt(runs[i], x);
+        if (runs[i].stop_requested) {
+          long seen = first_stop.load();
+          while (i < seen && !first_stop.compare_exchange_weak(seen, i)) {
+          }
+        }
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+    const long kept = std::min(first_stop.load() + 1, s.screening);
+    for (long i = 0; i < kept; ++i) {
+      if (errors[i]) std::rethrow_exception(errors[i]);
+    }
+    for (long i = 0; i < kept; ++i) {
+      for (Evaluation& e : runs[i].evaluations) result.history.push_back(std::move(e));
+    }
+    if (first_stop.load() < s.screening) {
+      stopped = true;
+      reasons.push_back("screening: stopped at point " + std::to_string(kept - 1) +
+                        " by the objective: " + runs[kept - 1].stop_message);
+    }
+    if (!stopped) reasons.push_back("screening: " + std::to_string(s.screening) + " shifted-Sobol points");
   }
 
   // Global phase: NLopt's algorithms are sequential; seeded for the stochastic ones.

@@ -1,9 +1,11 @@
 #pragma once
 /// A thin NLopt wrapper: maximise (or minimise) f(x) over a box lower ≤ x ≤ upper.
 ///
-/// Phases: a global algorithm over the whole box (by name: DIRECT, DIRECT_L, CRS2, MLSL, ISRES,
-/// ESCH), then a local polish (BOBYQA, COBYLA, NELDERMEAD, SBPLX or none) from the best
-/// `local_starts` distinct points found so far (plus any warm starts). NLopt's global algorithms
+/// Phases: warm starts; a screening sample (settings.screening points of a Sobol sequence shifted
+/// by the seed, evaluated in parallel); a global algorithm over the whole box (by name: DIRECT,
+/// DIRECT_L, CRS2, MLSL, ISRES, ESCH; skipped when max_evaluations is 0); then a local polish
+/// (BOBYQA, COBYLA, NELDERMEAD, SBPLX or none) from the best `local_starts` distinct points of
+/// all earlier phases, so the result is never worse than its own screening sample or warm starts. NLopt's global algorithms
 /// are sequential, so the polish starts run in parallel (OpenMP), each its own nlopt::opt, and
 /// are combined in start order: the result does not depend on the thread count. The optional
 /// random-sampling comparison (same budget, Philox points keyed by (seed, index)) also runs in
@@ -37,7 +39,7 @@ struct ObjectiveValue {
 /// Evaluated concurrently from several threads in the parallel phases: no shared mutable state.
 using Objective = std::function<ObjectiveValue(const std::vector<double>& x)>;
 
-enum class Phase { kWarmStart, kGlobal, kLocal, kRandom };
+enum class Phase { kWarmStart, kScreening, kGlobal, kLocal, kRandom };
 const char* ToString(Phase phase);
 
 struct Evaluation {

@@ -106,7 +106,11 @@ OptimiserSettings ReadOptimiser(StudyReader& r, const std::string& at, Optimiser
   o.local_algorithm = r.Choice(at + "/local_algorithm", o.local_algorithm,
                                {"BOBYQA", "COBYLA", "NELDERMEAD", "SBPLX", "none"});
   o.max_evaluations = r.Integer(at + "/max_evaluations", o.max_evaluations,
-                                Bounds{1.0, std::nullopt, 1.0e7});
+                                Bounds{0.0, std::nullopt, 1.0e7});
+  o.screening = r.Integer(at + "/screening", o.screening, Bounds{0.0, std::nullopt, 1.0e7});
+  if (o.max_evaluations + o.screening == 0) {
+    r.AddIssue(at + "/max_evaluations", "with no screening, the global phase needs at least one evaluation");
+  }
   o.local_evaluations = r.Integer(at + "/local_evaluations", o.local_evaluations,
                                   Bounds{0.0, std::nullopt, 1.0e7});
   o.local_starts = static_cast<int>(r.Integer(at + "/local_starts", o.local_starts,
@@ -124,6 +128,11 @@ OptimiserSettings ReadOptimiser(StudyReader& r, const std::string& at, Optimiser
 }
 
 }  // namespace
+
+long SearchBudget(const OptimiserSettings& o) {
+  const bool polish = o.local_algorithm != "none";
+  return o.screening + o.max_evaluations + (polish ? o.local_starts * o.local_evaluations : 0);
+}
 
 bool SearchParameter::Searched() const { return fixed.empty(); }
 
@@ -201,6 +210,24 @@ SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
                "direction with range \"sphere\"");
   }
   spec.optimiser = ReadOptimiser(r, "/search/optimiser", spec.optimiser);
+  if (const long dims = spec.uncertain.Dimensions(); dims > 0) {
+    const long budget = SearchBudget(spec.optimiser);
+    const std::string what = std::to_string(budget) + " evaluations (screening + max_evaluations + " +
+                             "local_starts × local_evaluations) for " + std::to_string(dims) +
+                             " searched coordinates";
+    if (budget < kMinSearchEvaluationsPerCoordinate * dims) {
+      r.AddIssue("/search/optimiser",
+                 what + " cannot be called a worst case (fewer than " +
+                     std::to_string(kMinSearchEvaluationsPerCoordinate) +
+                     " per coordinate: little more than the centre and the axis points); give at "
+                     "least " + std::to_string(kMinSearchEvaluationsPerCoordinate * dims));
+    } else if (budget < kAdequateSearchEvaluationsPerCoordinate * dims) {
+      r.AddWarning("/search/optimiser",
+                   what + ": fewer than " + std::to_string(kAdequateSearchEvaluationsPerCoordinate) +
+                       " per coordinate, so the worst case found may well be below the true one; "
+                       "give at least " + std::to_string(kAdequateSearchEvaluationsPerCoordinate * dims));
+    }
+  }
   spec.runaway_wheel_momentum =
       r.OptionalNumber("/search/runaway_wheel_momentum_Nms", Bounds::Positive());
   spec.runaway_factor = r.Number("/search/runaway_factor", spec.runaway_factor,

@@ -47,7 +47,10 @@ struct UncertainSet {
 struct OptimiserSettings {
   std::string algorithm = "DIRECT_L";   ///< global: DIRECT, DIRECT_L, CRS2, MLSL, ISRES, ESCH
   std::string local_algorithm = "BOBYQA";  ///< polish: BOBYQA, COBYLA, NELDERMEAD, SBPLX, none
-  long max_evaluations = 200;           ///< global phase budget (objective evaluations)
+  long max_evaluations = 200;           ///< global phase budget (objective evaluations); 0 = none
+  /// Screening: points of a shifted Sobol sequence (analysis::ShiftedSobolPoint, keyed by the
+  /// seed) evaluated in parallel before the global phase; their best are polish candidates.
+  long screening = 0;
   long local_evaluations = 40;          ///< per local polish start
   int local_starts = 2;                 ///< polish starts: the best distinct global points
   double xtol_rel = 1e-4;               ///< relative tolerance on x (both phases)
@@ -56,6 +59,17 @@ struct OptimiserSettings {
   int population = 0;                   ///< CRS2/ISRES/ESCH population; 0 = NLopt's default
   bool random_comparison = true;        ///< also sample the set at random with the same budget
 };
+
+/// Evaluations of one search, warm starts aside: screening + global + polish starts × budget.
+long SearchBudget(const OptimiserSettings& o);
+/// Evaluations per searched coordinate below which a search is refused: DIRECT-L's first sweep
+/// alone takes the centre and both ends of every axis (2·D + 1 points), so a budget under 4·D
+/// reports little more than those — the centre of the set, not its worst case (issue 12: 13
+/// evaluations over 6 coordinates put ω_crit 9–42 % too high).
+inline constexpr long kMinSearchEvaluationsPerCoordinate = 4;
+/// Below this many per coordinate a search runs but the study is warned (docs/boundary.md, the
+/// inner-search measurement: 10·D was the smallest budget that found every counterexample).
+inline constexpr long kAdequateSearchEvaluationsPerCoordinate = 10;
 
 /// design: min over R̃ (and R_F) of the worst-case peak momentum, capture within a time limit.
 struct DesignSpec {

@@ -100,6 +100,7 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
     reader.AddIssue("/feasibility", "only meaningful for kind feasibility");
   }
   reader.ThrowIfIssues();
+  study.warnings = reader.warnings();
   study.resolved = reader.resolved();
   if ((study.IsCampaign() || study.IsSearch() || study.kind == StudyKind::kBoundary) &&
       study.assumed_misalignment_follows_true &&

@@ -32,6 +32,7 @@ struct Study {
   std::string description;
   std::uint64_t seed = 1;
   nlohmann::json resolved;  ///< the study with every default filled in
+  std::vector<std::string> warnings;  ///< "file: pointer: message" (legal but doubtful settings)
   SimulationSpec simulation;  ///< the base simulation (every kind has one)
   analysis::CampaignDesign campaign;  ///< montecarlo and sweep; feasibility: its Monte Carlo
   FeasibilitySpec feasibility;        ///< feasibility only

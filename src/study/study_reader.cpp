@@ -39,6 +39,10 @@ void StudyReader::AddIssue(const std::string& pointer, const std::string& messag
   issues_.push_back(ConfigIssue{file_, pointer, message});
 }
 
+void StudyReader::AddWarning(const std::string& pointer, const std::string& message) {
+  warnings_.push_back(file_ + ": " + pointer + ": " + message);
+}
+
 void StudyReader::ThrowIfIssues() const {
   if (!issues_.empty()) throw ConfigError(issues_);
 }

@@ -47,6 +47,10 @@ class StudyReader {
   Matrix3d Inertia(const std::string& pointer, const Matrix3d& fallback, bool principal);
 
   void AddIssue(const std::string& pointer, const std::string& message);
+  /// Something legal that the user should know of (printed by validate and run, not fatal).
+  void AddWarning(const std::string& pointer, const std::string& message);
+  /// "file: pointer: message" of each warning, in the order added.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   bool HasIssues() const { return !issues_.empty(); }
   void ThrowIfIssues() const;
 
@@ -63,6 +67,7 @@ class StudyReader {
   const nlohmann::json& document_;
   nlohmann::json resolved_ = nlohmann::json::object();
   std::vector<ConfigIssue> issues_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace tumbledock::study

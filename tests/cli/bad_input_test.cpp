@@ -79,6 +79,21 @@ TEST(CommandLine, StudyNameThatIsAPathWritesNothingAnywhere) {
   }
 }
 
+// A search budget that is legal but thin for its dimension runs, with a warning naming the
+// pointer (below 4 per coordinate it is refused: the gallery's search_budget_too_small).
+TEST(CommandLine, ThinSearchBudgetIsWarnedAbout) {
+  const std::filesystem::path dir = FreshDir("thin-budget");
+  const std::filesystem::path study = dir / "thin.json";
+  std::ofstream(study) << R"({"schema_version": 1, "kind": "worstcase", "name": "thin",
+    "search": {"uncertain": {"debris_spin_direction": {"range": "sphere"}},
+               "optimiser": {"algorithm": "DIRECT_L", "local_algorithm": "none", "max_evaluations": 20}}})";
+  const ToolResult r = RunTool("validate '" + study.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: " + study.string() + ": /search/optimiser: 20 evaluations"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("give at least 30"), std::string::npos) << r.output;
+}
+
 TEST(CommandLine, UnknownOptionIsInvalidInput) {
   EXPECT_EQ(RunTool("run --no-such-flag").exit_code, 2);
   EXPECT_EQ(RunTool("frobnicate").exit_code, 2);

@@ -150,5 +150,53 @@ TEST(Optimiser, BadBoxAndUnknownAlgorithmAreRejected) {
   EXPECT_THROW(Optimise(Paraboloid, Cube(1.0, 2), Options("SIMPLEX", 10)), std::invalid_argument);
 }
 
+// Screening alone (no global algorithm) and polishes from its best: the maximum of the paraboloid,
+// every screening point inside the box, and the screening points differ with the seed.
+TEST(Optimiser, ScreeningThenPolishFindsTheMaximumAndDependsOnTheSeed) {
+  OptimiseOptions o = Options("DIRECT_L", 0);
+  o.settings.screening = 32;
+  const OptimiseResult r = Optimise(Paraboloid, Cube(2.0, 3), o);
+  EXPECT_NEAR(r.value, 3.0, 1e-6) << r.stop_reason;
+  long screening = 0;
+  for (const Evaluation& e : r.history) {
+    if (e.phase != Phase::kScreening) continue;
+    ++screening;
+    for (double xi : e.x) {
+      EXPECT_GE(xi, -2.0);
+      EXPECT_LE(xi, 2.0);
+    }
+  }
+  EXPECT_EQ(screening, 32);
+  o.seed = 43;
+  const OptimiseResult other = Optimise(Paraboloid, Cube(2.0, 3), o);
+  EXPECT_NE(other.history.front().x, r.history.front().x);
+}
+
+// A stop request in the screening phase keeps exactly the points up to the first one asking
+// (in index order), whatever the thread count; nothing runs after it.
+TEST(Optimiser, ScreeningStopsAtTheFirstRequestForAnyThreadCount) {
+  const Objective stop_high = [](const std::vector<double>& x) {
+    ObjectiveValue v = Paraboloid(x);
+    v.stop = v.value > 0.0;
+    if (v.stop) v.detail["stop_message"] = "high";
+    return v;
+  };
+  std::vector<std::vector<double>> seen;
+  for (int threads : {1, 3}) {
+    OptimiseOptions o = Options("DIRECT_L", 50);
+    o.settings.screening = 64;
+    o.threads = threads;
+    const OptimiseResult r = Optimise(stop_high, Cube(2.0, 3), o);
+    ASSERT_FALSE(r.history.empty());
+    for (const Evaluation& e : r.history) EXPECT_EQ(e.phase, Phase::kScreening);
+    EXPECT_GT(r.history.back().value, 0.0);
+    for (std::size_t k = 0; k + 1 < r.history.size(); ++k) EXPECT_LE(r.history[k].value, 0.0);
+    std::vector<double> xs;
+    for (const Evaluation& e : r.history) xs.insert(xs.end(), e.x.begin(), e.x.end());
+    seen.push_back(xs);
+  }
+  EXPECT_EQ(seen[0], seen[1]);
+}
+
 }  // namespace
 }  // namespace tumbledock::search
