@@ -7,6 +7,6 @@ tumbledock_add_library(boundary
 # The boundary study's run, report result and figures: above study/ and search/ (it runs the
 # inner worst-case search), below cli/.
 tumbledock_add_library(boundary_study
-  SOURCES boundary_study.cpp boundary_output.cpp
+  SOURCES boundary_study.cpp point_search.cpp check_output.cpp boundary_output.cpp
   DEPS tumbledock::boundary tumbledock::search tumbledock::study tumbledock::report
        tumbledock::analysis nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "boundary/boundary_study.h"
+#include "boundary/check_output.h"
 #include "core/atomic_file.h"
 #include "report/gnuplot.h"
 
@@ -19,15 +20,6 @@ json Coordinates(const study::BoundarySpec& b, const std::vector<double>& z) {
   json o = json::object();
   for (std::size_t j = 0; j < b.coordinates.size() && j < z.size(); ++j) o[b.coordinates[j].name] = z[j];
   return o;
-}
-
-json Evaluation(const SpinEvaluation& e) {
-  return {{"spin_deg_s", e.spin_deg_s},
-          {"worst_peak_wheel_momentum", NumberOrNull(e.worst_peak)},
-          {"saturated", e.saturated},
-          {"simulations", e.simulations},
-          {"worst_parameters", e.worst_parameters},
-          {"stop_reason", e.stop_reason}};
 }
 
 json FitJson(const study::BoundarySpec& b, const BoundaryRun& run) {
@@ -123,7 +115,7 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
   json points = json::array();
   for (const BoundaryPoint& p : run.points) {
     json history = json::array();
-    for (const SpinEvaluation& e : p.evaluations) history.push_back(Evaluation(e));
+    for (const SpinEvaluation& e : p.evaluations) history.push_back(SpinEvaluationJson(e));
     json o = {{"index", p.index},
               {"coordinates", Coordinates(b, p.coordinates)},
               {"omega_crit", p.HasRoot() ? json(p.root.root) : json(nullptr)},
@@ -139,6 +131,7 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
         o["omega_fit"] = NumberOrNull(PredictSurface(run.fit->model, run.fit->coefficients, p.coordinates));
       }
     }
+    if (!p.checks.empty()) o["check"] = PointCheckJson(p);
     if (p.error.empty() && (p.root.status == RootStatus::kBelowRange ||
                             p.root.status == RootStatus::kAboveRange)) {
       o["censored_at_deg_s"] = p.root.root;
@@ -201,6 +194,7 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
           {"points", points},
           {"fit", FitJson(b, run)},
           {"verification", verification},
+          {"independent_check", IndependentCheckJson(s, run)},
           {"simulations", run.simulations},
           {"wall_time_s", run.wall_time},
           {"units", {{"omega_crit", "deg/s"}, {"coefficients", "deg/s per monomial (polynomial); a0 [-], b0 [N m s/(mm (rad/s)^2)] (tracking_plus_misalignment)"},

@@ -8,14 +8,16 @@
 
 #include "analysis/sampling.h"
 #include "boundary/parallel_points.h"
+#include "boundary/point_search.h"
 #include "core/constants.h"
-#include "search/worst_case.h"
 
 namespace tumbledock::boundary {
 namespace {
 
 /// Philox stream of the verification coordinates (distinct from every campaign stream).
 constexpr std::uint32_t kVerificationStream = 0x76e1f1u;
+/// Seed stream of the surface verification's independent searches (point_search.h StreamSeed).
+constexpr std::uint64_t kSurfaceCheckStream = 0x5F1E;
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -31,31 +33,6 @@ bool BoundaryRun::InFitBox(const std::vector<double>& z) const {
     if (z[j] < fit_box_min[j] - slack || z[j] > fit_box_max[j] + slack) return false;
   }
   return true;
-}
-
-SpinEvaluation WorstCaseAtSpin(const study::Study& s, const std::vector<double>& z,
-                               double spin_deg_s) {
-  const study::BoundarySpec& b = s.boundary;
-  study::UncertainSet set = s.search.uncertain;
-  for (std::size_t j = 0; j < b.coordinates.size(); ++j) set.Fix(b.coordinates[j].name, {z[j]});
-  set.Fix("debris_spin_deg_s", {spin_deg_s});
-
-  search::WorstCaseSettings ws;
-  ws.optimiser = s.search.optimiser;
-  ws.optimiser.random_comparison = false;  // the boundary needs the worst case, not a benchmark
-  ws.stop_above_wheel_momentum = b.wheel_momentum_max * (1.0 + b.stop_margin);
-  ws.stop_at_first_saturation = b.stop_at_first_saturation;
-  ws.assumed_misalignment_follows_true = s.assumed_misalignment_follows_true;
-
-  const search::WorstCaseResult w = search::FindWorstCase(s.simulation, set, ws, s.seed, 1);
-  SpinEvaluation e;
-  e.spin_deg_s = spin_deg_s;
-  e.worst_peak = w.peak_demanded_wheel_momentum;
-  e.saturated = w.peak_demanded_wheel_momentum > b.wheel_momentum_max;
-  e.simulations = w.evaluations;
-  e.worst_parameters = w.parameters;
-  e.stop_reason = w.stop_reason;
-  return e;
 }
 
 BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& options) {
@@ -77,21 +54,15 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
     }
     return t;
   };
+  for (long i = 0; i < n; ++i) {
+    run.points[static_cast<std::size_t>(i)].index = i;
+    run.points[static_cast<std::size_t>(i)].coordinates = coordinates[static_cast<std::size_t>(i)];
+  }
   const std::vector<std::string> errors = RunTasks(
       n, options.threads,
       [&](long i) {
         BoundaryPoint& p = run.points[static_cast<std::size_t>(i)];
-        p.index = i;
-        p.coordinates = coordinates[static_cast<std::size_t>(i)];
-        p.root = FindSignChange(
-            [&](double spin) {
-              SpinEvaluation e = WorstCaseAtSpin(s, p.coordinates, spin);
-              p.simulations += e.simulations;
-              const double f = e.worst_peak - b.wheel_momentum_max;
-              p.evaluations.push_back(std::move(e));
-              return f;
-            },
-            b.spin);
+        SearchRoot(s, b.spin, {}, &p);
         if (!options.quiet) {
           std::lock_guard<std::mutex> lock(progress_mutex);
           std::cerr << s.name << ": point " << i << " (" << describe(p.coordinates) << "): "
@@ -102,16 +73,54 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
         }
       });
   for (long i = 0; i < n; ++i) {
-    BoundaryPoint& p = run.points[static_cast<std::size_t>(i)];
-    p.error = errors[static_cast<std::size_t>(i)];
-    if (!p.error.empty()) {
-      p.index = i;
-      p.coordinates = coordinates[static_cast<std::size_t>(i)];
-    }
-    run.simulations += p.simulations;
+    run.points[static_cast<std::size_t>(i)].error = errors[static_cast<std::size_t>(i)];
   }
 
-  // 2. Fit over the points with a root (censored and failed points are excluded and counted).
+  // 2. Independent check of every root (and correction after a counterexample). Each check reads
+  // only the neighbours' first-pass results, gathered before any check runs: thread-count
+  // independent.
+  std::vector<std::vector<std::vector<double>>> neighbour_worst(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    for (const long k : Neighbours(b, run.points, run.points[static_cast<std::size_t>(i)].coordinates, i)) {
+      const std::vector<double> x = WorstPointNearRoot(run.points[static_cast<std::size_t>(k)]);
+      if (!x.empty()) neighbour_worst[static_cast<std::size_t>(i)].push_back(x);
+    }
+  }
+  std::vector<long> before(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) before[static_cast<std::size_t>(i)] = run.points[static_cast<std::size_t>(i)].simulations;
+  const std::vector<std::string> check_errors = RunTasks(
+      n, options.threads,
+      [&](long i) {
+        BoundaryPoint& p = run.points[static_cast<std::size_t>(i)];
+        if (!p.HasRoot()) return;
+        CheckAndCorrect(s, neighbour_worst[static_cast<std::size_t>(i)], s.seed, &p);
+        if (!options.quiet && p.Corrected()) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          std::cerr << s.name << ": point " << i << " corrected: omega_crit "
+                    << p.uncorrected_roots.front() << " -> "
+                    << (p.HasRoot() ? std::to_string(p.root.root) : std::string(ToString(p.root.status)))
+                    << " deg/s (" << Seconds(start) << " s)\n";
+        }
+      });
+  for (long i = 0; i < n; ++i) {
+    BoundaryPoint& p = run.points[static_cast<std::size_t>(i)];
+    if (p.error.empty()) p.error = check_errors[static_cast<std::size_t>(i)];
+    run.check_simulations += p.simulations - before[static_cast<std::size_t>(i)];
+    run.simulations += p.simulations;
+    if (p.checks.empty()) continue;
+    ++run.points_checked;
+    if (!p.checks.front().counterexample) ++run.points_passed_first_check;
+    if (p.Corrected()) ++run.points_corrected;
+    if (!p.Verified()) ++run.points_unresolved;
+  }
+  if (!options.quiet) {
+    std::cerr << s.name << ": independent check: " << run.points_passed_first_check << " of "
+              << run.points_checked << " points passed, " << run.points_corrected << " corrected, "
+              << run.points_unresolved << " unresolved (" << run.check_simulations
+              << " simulations)\n";
+  }
+
+  // 3. Fit over the points with a root (censored and failed points are excluded and counted).
   std::vector<std::vector<double>> z;
   std::vector<double> omega;
   long censored = 0, failed = 0, below_branch = 0;
@@ -161,7 +170,8 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
   }
   if (!options.quiet) std::cerr << s.name << ": fit: " << run.fit_message << "\n";
 
-  // 3. Verification on both sides of the fitted surface.
+  // 4. Verification on both sides of the fitted surface, by the independent search warm-started
+  // from the worst points of the boundary points nearest z_v.
   const long nv = b.verification.points;
   if (!run.fit) {
     run.verification_message = "no fit: nothing to verify";
@@ -214,7 +224,14 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
             c.error = "the fitted surface is undefined or not positive here";
             return;
           }
-          c.outcome = WorstCaseAtSpin(s, c.coordinates, c.spin_deg_s);
+          std::vector<std::vector<double>> warm;
+          for (const long i : Neighbours(b, run.points, c.coordinates)) {
+            const std::vector<double> x = WorstPointNearRoot(run.points[static_cast<std::size_t>(i)]);
+            if (!x.empty()) warm.push_back(x);
+          }
+          c.outcome = IndependentWorstCaseAtSpin(
+              s, c.coordinates, c.spin_deg_s, warm,
+              StreamSeed(s.seed, kSurfaceCheckStream, static_cast<std::uint64_t>(k)));
           c.correct = c.outcome.saturated == c.expected_saturated;
         });
     long correct = 0, ran = 0;

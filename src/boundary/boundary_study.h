@@ -12,10 +12,23 @@
 /// A point with no sign change in the spin range is censored (status below_range / above_range),
 /// reported, and left out of the fit.
 ///
-/// Verification: `points` coordinates z_v drawn by Philox (seed, v) uniformly in the box spanned by
-/// the fitted points, skipping (and counting) those whose fitted spin is below min_spin_deg_s; at
-/// ω_in = inside_factor·ω_fit(z_v) the worst case must not saturate, at ω_out =
-/// outside_factor·ω_fit(z_v) it must; correct_fraction = correct / cases run.
+/// Inner search: the study's optimiser, warm-started at each spin from the worst points found at
+/// the point's earlier spins (and from any counterexample, below), so the worst direction found
+/// once is tried at every later spin.
+///
+/// Independent check of every point with a root (docs/boundary.md §3): at ω_v = inside_factor·
+/// ω_crit a second search that shares no starting point with the inner one — a shifted Sobol
+/// sample under a seed of its own, the worst points of the neighbouring boundary points, BOBYQA
+/// polishes from its best — looks for a saturating member of the set. One found is a
+/// counterexample (ω_crit is too high): the root is searched again below ω_v with it as a warm
+/// start, and checked again (at most max_corrections times). A point whose last check still finds
+/// one is reported unresolved, its ω_crit an upper bound only.
+///
+/// Verification of the fit: `points` coordinates z_v drawn by Philox (seed, v) uniformly in the box
+/// spanned by the fitted points, skipping (and counting) those whose fitted spin is below
+/// min_spin_deg_s; at ω_in = inside_factor·ω_fit(z_v) the independent search must find no
+/// saturation, at ω_out = outside_factor·ω_fit(z_v) it must find one; correct_fraction = correct /
+/// cases run.
 ///
 /// Parallelism and determinism: boundary points (and verification cases) run on `threads`
 /// OpenMP threads, each with a single-threaded inner search seeded by the study seed; results go
@@ -39,6 +52,17 @@ struct SpinEvaluation {
   long simulations = 0;
   nlohmann::json worst_parameters;
   std::string stop_reason;
+  std::vector<double> worst_x;  ///< the worst point in the search's coordinates
+  /// Phase of the first saturating evaluation: "warm_start", "screening", "global", "local"
+  /// ("" when none saturated).
+  std::string saturated_by;
+};
+
+/// One independent check of a boundary point (see above).
+struct PointCheck {
+  double spin_deg_s = 0.0;       ///< inside_factor·ω_crit [deg/s]
+  SpinEvaluation outcome;        ///< the independent search at that spin
+  bool counterexample = false;   ///< it found a saturating member: ω_crit was too high
 };
 
 struct BoundaryPoint {
@@ -48,7 +72,12 @@ struct BoundaryPoint {
   std::vector<SpinEvaluation> evaluations;
   long simulations = 0;
   std::string error;            ///< an exception's message (the point then has no root)
+  std::vector<PointCheck> checks;          ///< independent checks, in order
+  std::vector<double> uncorrected_roots;   ///< ω_crit before each correction [deg/s]
   bool HasRoot() const { return error.empty() && root.HasRoot(); }
+  bool Corrected() const { return !uncorrected_roots.empty(); }
+  /// Checked, and the last check found no counterexample.
+  bool Verified() const { return !checks.empty() && !checks.back().counterexample; }
 };
 
 struct VerificationCase {
@@ -74,6 +103,11 @@ struct BoundaryRun {
   std::string verification_message;
   long verification_drawn = 0;             ///< candidate coordinates drawn
   long verification_skipped_low_spin = 0;  ///< of them, fitted spin undefined or < min_spin
+  long points_checked = 0;       ///< points with a root that were checked independently
+  long points_passed_first_check = 0;  ///< of them, no counterexample at the first check
+  long points_corrected = 0;     ///< roots searched again after a counterexample
+  long points_unresolved = 0;    ///< still a counterexample after max_corrections
+  long check_simulations = 0;    ///< simulations of the checks and corrections
   long simulations = 0;
   double wall_time = 0.0;       ///< [s]
   double physical_bound_deg_s = 0.0;  ///< H_max/λ_max(I_C) [deg/s]
@@ -87,9 +121,18 @@ struct BoundaryOptions {
 /// Runs the study (kind boundary). Throws only for bugs; numerical outcomes are statuses.
 BoundaryRun RunBoundaryStudy(const study::Study& study, const BoundaryOptions& options);
 
-/// The worst case at spin ω [deg/s] for coordinates z (one evaluation of f; single-threaded).
+/// The worst case at spin ω [deg/s] for coordinates z by the study's inner search, evaluating the
+/// points `warm` (search coordinates) first (one evaluation of f; single-threaded).
 SpinEvaluation WorstCaseAtSpin(const study::Study& study, const std::vector<double>& z,
-                               double spin_deg_s);
+                               double spin_deg_s, const std::vector<std::vector<double>>& warm = {});
+
+/// The independent search at spin ω for coordinates z (see above): the points `warm` first, then
+/// verification.independent_samples shifted-Sobol points keyed by `seed`, then independent_polishes
+/// BOBYQA polishes; it stops at its first saturating run. Single-threaded.
+SpinEvaluation IndependentWorstCaseAtSpin(const study::Study& study, const std::vector<double>& z,
+                                          double spin_deg_s,
+                                          const std::vector<std::vector<double>>& warm,
+                                          std::uint64_t seed);
 
 /// The `result` object of report.json (schemas/report.schema.json, boundary_result).
 nlohmann::json BoundaryResultJson(const study::Study& study, const BoundaryRun& run,

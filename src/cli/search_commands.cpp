@@ -15,6 +15,7 @@
 #include "search/design.h"
 #include "search/sizing.h"
 #include "search/worst_case.h"
+#include "search/worst_case_check.h"
 
 namespace tumbledock::cli {
 namespace {
@@ -163,6 +164,11 @@ int RunWorstCase(const study::Study& s, const std::string& dir, const RunOptions
       search::FindWorstCase(s.simulation, s.search.uncertain, SettingsOf(s), s.seed,
                             provenance.threads, journal.Observer());
   journal.Finalise(HistoryLines(w.search));
+  if (!options.quiet) std::cerr << s.name << ": independent check of the worst case ...\n";
+  const search::WorstCaseCheck check = search::CheckWorstCase(
+      s.simulation, s.search.uncertain, SettingsOf(s), w, s.seed, provenance.threads);
+  // A larger point found by the check is the better lower bound of the worst case: reported.
+  const search::WorstCaseResult& reported = check.counterexample ? check.search : w;
   std::string warning;
   json files{{"evaluations", kEvaluationsFile}, {"plot_data", "best_so_far.dat"}};
   const std::string png = PlotBestSoFar(dir, s.name, w.search, s.simulation.plant.limits.wheel_momentum,
@@ -173,10 +179,14 @@ int RunWorstCase(const study::Study& s, const std::string& dir, const RunOptions
   const double spin_max_deg_s =
       spin == nullptr ? s.simulation.initial.w_DI_D.norm() / kDegToRad
                       : (spin->Searched() ? spin->upper[0] : spin->fixed[0]);
-  json result{{"worst", WorstJson(w)},
+  json worst = WorstJson(reported);
+  worst["found_by"] = check.counterexample ? "independent_check" : "search";
+  json result{{"worst", worst},
               {"stop_reason", w.stop_reason},
               {"evaluations", w.evaluations},
-              {"simulations", w.evaluations + static_cast<long>(w.search.random.size())},
+              {"independent_check", check.ToJson()},
+              {"simulations", w.evaluations + static_cast<long>(w.search.random.size()) +
+                                  check.search.evaluations},
               {"failed_evaluations", w.search.failed},
               {"runaway_evaluations", RunawayCount(w.search.history)},
               {"wall_time_s", w.search.wall_time},
@@ -188,9 +198,11 @@ int RunWorstCase(const study::Study& s, const std::string& dir, const RunOptions
                                           spin_max_deg_s * kDegToRad)},
               {"files", files}};
   std::ostringstream summary;
-  summary << "worst peak demanded wheel momentum " << w.peak_demanded_wheel_momentum
-          << " N·m·s" << (w.saturated ? " (saturates)" : "") << " after " << w.evaluations
-          << " evaluations in " << w.search.wall_time << " s";
+  summary << "worst peak demanded wheel momentum " << reported.peak_demanded_wheel_momentum
+          << " N·m·s" << (reported.saturated ? " (saturates)" : "") << " after " << w.evaluations
+          << " evaluations in " << w.search.wall_time << " s; independent check ("
+          << check.search.evaluations << " evaluations): "
+          << (check.counterexample ? "found a worse point, reported" : "no worse point");
   if (w.random_worst) {
     summary << "; random sampling of the same size: " << w.random_worst->peak_demanded_wheel_momentum;
   }

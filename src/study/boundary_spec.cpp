@@ -255,6 +255,23 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
                    ? b.spin.x_tolerance_abs / (b.verification.outside_factor - 1.0)
                    : 0.0,
                Bounds::NonNegative());
+  {
+    // Defaults scale with the inner search's dimension: the check must search at least as hard
+    // per coordinate as an adequate inner search (study/search_spec.h).
+    const long dims = std::max(1, inner.uncertain.Dimensions());
+    const std::string at = v + "/independent";
+    b.verification.independent_samples =
+        r.Integer(at + "/samples", 16 * dims, Bounds{0.0, std::nullopt, 1.0e6});
+    b.verification.independent_polishes = static_cast<int>(
+        r.Integer(at + "/polishes", 2, Bounds{0.0, std::nullopt, 100.0}));
+    b.verification.independent_polish_evaluations =
+        r.Integer(at + "/polish_evaluations", 10 * dims, Bounds{0.0, std::nullopt, 1.0e6});
+    b.verification.max_corrections = static_cast<int>(
+        r.Integer(at + "/max_corrections", 2, Bounds{0.0, std::nullopt, 20.0}));
+    if (b.verification.independent_samples == 0 && b.verification.independent_polishes == 0) {
+      r.AddIssue(at, "the independent search needs samples or polishes");
+    }
+  }
   if (b.verification.inside_factor >= 1.0) {
     r.AddIssue(v + "/inside_factor", "must be below 1 (a spin just inside the surface)");
   }

@@ -16,7 +16,9 @@
 ///     "stop_margin": ε, "stop_at_first_saturation": true,
 ///     "fit": {"model": "polynomial" | "tracking_plus_misalignment", "degree",
 ///             "degrees": {"<coordinate>": max exponent}, "exclude_below_deg_s", "loss", "loss_scale_deg_s", "cv_folds"},
-///     "verification": {"points", "inside_factor", "outside_factor", "min_spin_deg_s"},
+///     "verification": {"points", "inside_factor", "outside_factor", "min_spin_deg_s",
+///                      "independent": {"samples", "polishes", "polish_evaluations",
+///                                      "max_corrections"}},
 ///     "reference": {"label", "spin_deg_s"}        (drawn on the acceptable-area plots)
 ///   }
 /// Coordinates: scalar campaign parameters other than the spin magnitude (inertia_ratio,
@@ -66,6 +68,14 @@ struct BoundaryVerificationSpec {
   /// is narrower than the boundary points' own root tolerance, so the check would test the root
   /// finder, not the surface. Default: spin tolerance / (outside_factor − 1).
   double min_spin_deg_s = 0.0;
+  /// The independent search (boundary/boundary_study.h): shifted-Sobol points under its own
+  /// seed (default 16 per searched coordinate), BOBYQA polishes from its best points and the
+  /// evaluations of each (default 10 per searched coordinate).
+  long independent_samples = 0;
+  int independent_polishes = 2;
+  long independent_polish_evaluations = 0;
+  /// Root searches again per point after counterexamples, before the point is unresolved.
+  int max_corrections = 2;
 };
 
 struct BoundarySpec {

@@ -3,3 +3,5 @@
 tumbledock_add_test(boundary_root_finder_test SOURCES root_finder_test.cpp DEPS tumbledock::boundary)
 tumbledock_add_test(boundary_surface_fit_test SOURCES surface_fit_test.cpp DEPS tumbledock::boundary)
 tumbledock_add_test(boundary_study_test SOURCES boundary_study_test.cpp DEPS tumbledock::boundary_study)
+tumbledock_add_test(boundary_check_test SOURCES boundary_check_test.cpp
+  DEPS tumbledock::boundary_study OpenMP::OpenMP_CXX)

@@ -25,7 +25,7 @@ json SmallStudy() {
     "simulation": {"duration_s": 150},
     "search": {
       "uncertain": {"debris_spin_direction": {"range": "sphere"}},
-      "optimiser": {"algorithm": "DIRECT_L", "local_algorithm": "none", "max_evaluations": 6,
+      "optimiser": {"algorithm": "DIRECT_L", "local_algorithm": "none", "max_evaluations": 12,
                     "random_comparison": false}
     },
     "boundary": {
@@ -33,7 +33,8 @@ json SmallStudy() {
       "spin_deg_s": {"initial_lower": 8, "initial_upper": 26, "min": 0, "max": 60,
                      "tolerance": 0.05, "max_evaluations": 20},
       "fit": {"model": "tracking_plus_misalignment", "cv_folds": 0},
-      "verification": {"points": 4}
+      "verification": {"points": 4,
+                       "independent": {"samples": 24, "polishes": 1, "polish_evaluations": 15}}
     }
   })");
 }
