@@ -247,7 +247,9 @@ approach. This load is absent from the paper's figures and is why our wheel mome
 the paper's 1 N·m·s (reports/README.md).</li>
 <li>A chaser starting at rest with empty wheels that ends up turning with the debris holds
 |h_w| ≈ |I_C·w_DI|: no weight R can push the feasible spin of a spherical debris past H_max/I_C.</li>
-<li>Peaks cover the approach up to confirmed capture; post-capture holding is not included.</li>
+<li>Peaks, Δv and saturation cover the approach up to the capture time, the start of the dwell
+that confirms capture (src/sim/simulation.h); the dwell and any post-capture holding are not
+included.</li>
 <li>Paper slips not reproduced (docs/model.md): the stabilising CARE solution uses n (not 2n)
 stable eigenvalues; eq. 29's circular-orbit terms are replaced by the exact dynamics; the
 cylinder with h = r has I_xx = I_yy = (2/3)·I_zz, not 4·I_zz; "Attitude 750 km" is the altitude.</li>

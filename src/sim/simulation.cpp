@@ -44,6 +44,20 @@ TrajectorySample SampleAt(const dynamics::Plant& plant, double t, const PlantSta
   return s;
 }
 
+// The approach metrics of RunMetrics (header): running maxima and integrals, copied whole when a
+// dwell starts so that a confirmed capture reports them as they were at its capture time.
+struct Approach {
+  double peak_wheel_momentum = 0.0;                        // [N·m·s]
+  Vector3d peak_wheel_momentum_axes = Vector3d::Zero();    // [N·m·s]
+  bool saturated = false;
+  double saturation_time = 0.0;                            // [s]
+  bool threshold_exceeded = false;
+  double threshold_time = 0.0;                             // [s]
+  double delta_v = 0.0;                                    // [m/s]
+  double peak_wheel_torque = 0.0;                          // [N·m]
+  double peak_thrust = 0.0;                                // [N]
+};
+
 void Renormalise(PlantVector* x) {
   x->segment<4>(0).normalize();  // q_DI
   x->segment<4>(7).normalize();  // q_CI
@@ -84,26 +98,62 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
   long within_since = -1;  // control step at which the tolerances started to hold
   ActuatorCommand applied;
 
+  // Approach metrics (see the header): `running` covers [0, t] so far; `at_dwell_start` is its
+  // copy at t_{within_since} while a dwell is in progress (the candidate capture time); at capture
+  // it becomes the reported value and `running` goes on unreported (only its post-capture
+  // momentum peak is kept).
+  Approach running;
+  std::optional<Approach> at_dwell_start;
+  double dwell_peak = 0.0;  // max |h_w| over samples with t > t_{within_since}
+
   // The envelope's measure of h_w (the quantity a threshold or early stop is compared with).
   const bool box = limits.envelope == dynamics::WheelEnvelope::kBox;
   auto envelope_measure = [box](const Vector3d& h_w) {
     return box ? h_w.cwiseAbs().maxCoeff() : h_w.norm();
   };
-  bool stopped_above = false;
+  // Early stop. A crossing before the candidate capture time stops the run at once; one inside a
+  // dwell is pending until the dwell's outcome is known: the dwell completes → the run captured
+  // below the limit and the crossing belongs to the hold (ignored); the tolerances break → the
+  // crossing was part of the approach and the run stops, reporting the metrics as they were at
+  // the crossing. After capture crossings are ignored.
+  bool stop_pending = false;
   double stop_time = 0.0;
+  Approach at_stop;
+  Vector3d h_w_at_stop = Vector3d::Zero();
   auto update_momentum = [&](const Vector3d& h_w, double t) {
-    m.peak_wheel_momentum = std::max(m.peak_wheel_momentum, h_w.norm());
-    m.peak_wheel_momentum_axes = m.peak_wheel_momentum_axes.cwiseMax(h_w.cwiseAbs());
+    running.peak_wheel_momentum = std::max(running.peak_wheel_momentum, h_w.norm());
+    running.peak_wheel_momentum_axes = running.peak_wheel_momentum_axes.cwiseMax(h_w.cwiseAbs());
+    if (within_since >= 0 && t > within_since * Tc) dwell_peak = std::max(dwell_peak, h_w.norm());
+    if (m.captured) {
+      m.post_capture_peak_wheel_momentum = std::max(m.post_capture_peak_wheel_momentum, h_w.norm());
+      return;
+    }
     const double measure = envelope_measure(h_w);
-    if (settings.wheel_momentum_threshold && !m.threshold_exceeded &&
+    if (settings.wheel_momentum_threshold && !running.threshold_exceeded &&
         measure > *settings.wheel_momentum_threshold) {
-      m.threshold_exceeded = true;
-      m.threshold_time = t;
+      running.threshold_exceeded = true;
+      running.threshold_time = t;
     }
-    if (settings.stop_above_wheel_momentum && measure > *settings.stop_above_wheel_momentum) {
-      if (!stopped_above) stop_time = t;
-      stopped_above = true;
+    if (!stop_pending && settings.stop_above_wheel_momentum &&
+        measure > *settings.stop_above_wheel_momentum) {
+      stop_pending = true;
+      stop_time = t;
+      at_stop = running;
+      h_w_at_stop = h_w;
     }
+  };
+  // The run ends at the pending stop: the approach metrics as they were at the crossing.
+  auto stop_now = [&]() {
+    m.status = RunStatus::kStoppedAboveWheelMomentum;
+    m.message = "wheel momentum exceeded " + std::to_string(*settings.stop_above_wheel_momentum) +
+                " N·m·s (early stop)";
+    m.end_time = stop_time;
+    m.final_wheel_momentum_C = h_w_at_stop;
+    running = at_stop;
+  };
+  // Whether the pending crossing lies after the candidate capture time t_{within_since}.
+  const auto deferred = [&]() {
+    return within_since >= 0 && !m.captured && stop_time > within_since * Tc;
   };
 
   for (long k = 0;; ++k) {
@@ -123,13 +173,21 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
       break;
     }
     if (WithinTolerances(e, settings.capture)) {
-      if (within_since < 0) within_since = k;
+      if (within_since < 0) {
+        within_since = k;
+        // Everything up to t_k: the samples at t ≤ t_k and the steps ending at or before t_k.
+        at_dwell_start = running;
+        dwell_peak = 0.0;
+      }
       if (!m.captured && k - within_since >= dwell_steps) {
         m.captured = true;
         m.capture_time = within_since * Tc;
+        m.post_capture_peak_wheel_momentum = dwell_peak;
+        stop_pending = false;  // a crossing inside the completed dwell belongs to the hold
       }
-    } else {
+    } else if (!m.captured) {
       within_since = -1;
+      at_dwell_start.reset();
     }
     m.final_distance = e.distance;
     m.final_speed = e.speed;
@@ -137,6 +195,10 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
     m.final_rate_error = e.rate;
     m.final_wheel_momentum_C = state.h_w_C;
     m.end_time = t;
+    if (stop_pending && !deferred()) {  // a dwell that carried a pending stop broke
+      stop_now();
+      break;
+    }
 
     const bool done = k >= total_steps || (m.captured && settings.stop_at_capture);
     if (law) {
@@ -153,9 +215,10 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
     if (done) break;
 
     // Metrics of the command held over [t_k, t_k + T_c].
-    m.delta_v += applied.F_C.norm() / mass * Tc;
-    m.peak_thrust = std::max(m.peak_thrust, applied.F_C.cwiseAbs().maxCoeff());
-    m.peak_wheel_torque = std::max(m.peak_wheel_torque, applied.tau_w_C.cwiseAbs().maxCoeff());
+    running.delta_v += applied.F_C.norm() / mass * Tc;
+    running.peak_thrust = std::max(running.peak_thrust, applied.F_C.cwiseAbs().maxCoeff());
+    running.peak_wheel_torque =
+        std::max(running.peak_wheel_torque, applied.tau_w_C.cwiseAbs().maxCoeff());
     ++m.control_steps;
 
     auto f = [&](double tau, const PlantVector& y) { return plant.Derivative(tau, y, applied); };
@@ -165,27 +228,38 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
       Renormalise(&x);
       Vector3d h_w = x.segment<3>(14);
       if (dynamics::ClampToEnvelope(&h_w, limits)) {
-        if (!m.saturated) {
-          m.saturated = true;
-          m.saturation_time = ts + h;
+        if (!running.saturated) {
+          running.saturated = true;
+          running.saturation_time = ts + h;
         }
         x.segment<3>(14) = h_w;
       }
       update_momentum(h_w, ts + h);
-      if (stopped_above) break;
+      if (stop_pending && !deferred()) break;
     }
-    if (stopped_above) {
-      const PlantState end = PlantState::Unpack(x);
-      m.status = RunStatus::kStoppedAboveWheelMomentum;
-      m.message = "wheel momentum exceeded " + std::to_string(*settings.stop_above_wheel_momentum) +
-                  " N·m·s (early stop)";
-      m.end_time = stop_time;
-      m.final_wheel_momentum_C = end.h_w_C;
+    if (stop_pending && !deferred()) {
+      stop_now();
       break;
     }
   }
+  // The time limit (or a divergence) during a dwell that carried a pending stop: the dwell never
+  // completed, so the crossing was part of the approach.
+  if (stop_pending && !m.captured && m.status != RunStatus::kDiverged &&
+      m.status != RunStatus::kStoppedAboveWheelMomentum) {
+    stop_now();
+  }
 
-  m.peak_wheel_momentum_per_wheel = m.peak_wheel_momentum_axes.maxCoeff();
+  const Approach& reported = m.captured ? *at_dwell_start : running;
+  m.peak_wheel_momentum = reported.peak_wheel_momentum;
+  m.peak_wheel_momentum_axes = reported.peak_wheel_momentum_axes;
+  m.peak_wheel_momentum_per_wheel = reported.peak_wheel_momentum_axes.maxCoeff();
+  m.saturated = reported.saturated;
+  m.saturation_time = reported.saturation_time;
+  m.threshold_exceeded = reported.threshold_exceeded;
+  m.threshold_time = reported.threshold_time;
+  m.delta_v = reported.delta_v;
+  m.peak_wheel_torque = reported.peak_wheel_torque;
+  m.peak_thrust = reported.peak_thrust;
   if (m.status != RunStatus::kDiverged && m.status != RunStatus::kStoppedAboveWheelMomentum) {
     if (m.riccati_failures > 0 && !m.captured) {
       m.status = RunStatus::kRiccatiFailure;

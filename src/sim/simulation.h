@@ -8,6 +8,27 @@
 /// is integrated over [t_k, t_k + T_c] in `integration_substeps` RK4 steps. The wheel momentum is
 /// projected back onto its envelope after each step (RK4 overshoot of a saturated wheel), so it
 /// never exceeds H_max.
+///
+/// Samples and steps. The state is sampled at every RK4 step end (t_k + j·h, j = 1…substeps)
+/// and at t = 0; the command held over [t_k, t_k + T_c] is "the step ending at t_k + T_c". The
+/// capture tolerances are checked at the control instants t_k. Metrics "over [0, t]" take the
+/// state samples at times ≤ t and the steps ending at or before t.
+///
+/// Capture and what the approach metrics cover (MODEL.md: peaks cover the run until capture).
+/// Capture is confirmed at t_c + dwell when every tolerance held at each control instant of
+/// [t_c, t_c + dwell]; `capture_time` is t_c, the start of that dwell. The approach metrics
+/// (peak momentum, per wheel and per axis, peak wheel torque, peak thrust, delta-v, saturation
+/// and threshold events) of a run that captures are those of [0, capture_time]: the dwell only
+/// confirms a capture already made, and what the chaser spends in it (the ≈ 6.5 N that holds the
+/// grip point, the misalignment torque that keeps loading the wheels) is holding, not
+/// approaching. Saturation and the threshold follow the peak, so `saturated` ⇔ the reported peak
+/// reached the envelope, whether or not the hold would saturate later. Implementation: the running
+/// metrics are copied at the control instant where the tolerances start holding, and that copy is
+/// reported if the dwell completes; a dwell that breaks discards it. A run that does not capture
+/// reports its metrics over [0, end_time]. With `stop_at_capture` false the run goes on after the
+/// capture is confirmed and these metrics stay those of [0, capture_time]; the hold's largest
+/// momentum (the dwell and after) is `post_capture_peak_wheel_momentum`, the rest is in the
+/// trajectory.
 #include <functional>
 #include <optional>
 #include <string>
@@ -35,12 +56,19 @@ struct SimulationSettings {
   CaptureTolerances capture;
   /// A run whose grip distance exceeds this has diverged [m].
   double divergence_distance = 1.0e5;
-  /// Early stop: the run ends (status kStoppedAboveWheelMomentum) at the first integration step
-  /// whose wheel momentum exceeds this [N·m·s] — a search that only needs "does it saturate?"
-  /// cuts saturating runs short. Measured like the envelope: |h_w| (ball), max_i |h_w,i| (box).
+  /// Early stop: the run ends (status kStoppedAboveWheelMomentum, never captured, end_time = the
+  /// crossing) at the first integration step of the approach whose wheel momentum exceeds this
+  /// [N·m·s] — a search that only needs "does it saturate?" cuts saturating runs short. Measured
+  /// like the envelope: |h_w| (ball), max_i |h_w,i| (box). Like the peaks it concerns the
+  /// approach [0, capture_time]: a crossing inside a dwell in progress is pending — if the dwell
+  /// completes the run captured below the limit and goes on as if nothing had crossed; if the
+  /// tolerances break first (or the time limit comes) the run stops then, reporting the metrics as
+  /// they were at the crossing. So a stopped run and the same run without the stop agree on
+  /// "approach peak above the limit". Crossings after capture are ignored.
   std::optional<double> stop_above_wheel_momentum;
-  /// Records the first time the wheel momentum (same measure) exceeds this [N·m·s]: with the
-  /// envelope lifted and this set to H_max, it is the saturation time of the limited run.
+  /// Records the first time in the approach the wheel momentum (same measure) exceeds this
+  /// [N·m·s]: with the envelope lifted and this set to H_max, it is the saturation time of the
+  /// limited run. A crossing after capture_time is not recorded (see the file comment).
   std::optional<double> wheel_momentum_threshold;
 };
 
@@ -69,16 +97,20 @@ struct RunMetrics {
   bool captured = false;
   double capture_time = 0.0;        ///< start of the dwell that confirmed capture [s]
   double end_time = 0.0;            ///< [s]
+  // Approach metrics: over [0, capture_time] when captured, else over [0, end_time] (file comment).
   double peak_wheel_momentum = 0.0;            ///< max |h_w| [N·m·s]
   double peak_wheel_momentum_per_wheel = 0.0;  ///< max_i |h_w,i| [N·m·s]
   Vector3d peak_wheel_momentum_axes = Vector3d::Zero();  ///< max |h_w,i| per wheel [N·m·s]
-  bool saturated = false;
+  bool saturated = false;           ///< the wheel momentum reached the envelope
   double saturation_time = 0.0;     ///< first time on the envelope [s]
   bool threshold_exceeded = false;  ///< settings.wheel_momentum_threshold was exceeded
   double threshold_time = 0.0;      ///< the first step end above it [s]
   double delta_v = 0.0;             ///< ∫|F|/m dt [m/s]
   double peak_wheel_torque = 0.0;   ///< max_i |τ_w,i| applied [N·m]
   double peak_thrust = 0.0;         ///< max_i |F_C,i| applied [N]
+  /// max |h_w| over the samples after capture_time until end_time: the confirmation dwell, and
+  /// the hold when stop_at_capture is false. 0 when not captured [N·m·s].
+  double post_capture_peak_wheel_momentum = 0.0;
   double final_distance = 0.0;      ///< [m]
   double final_speed = 0.0;         ///< [m/s]
   double final_attitude_error = 0.0;  ///< [rad]

@@ -74,6 +74,94 @@ TEST(ClosedLoop, ALawUsedForASecondRunStartsItCold) {
   EXPECT_EQ(second.final_distance, fresh.final_distance);
 }
 
+// The nominal study sampled at every control instant (one RK4 step per period, so the observer
+// sees every state the metrics see, and the command held over each step).
+json EverySampleStudy() {
+  json study = NominalStudy();
+  study["simulation"]["output_step_s"] = 0.1;
+  study["simulation"]["integration_substeps"] = 1;
+  return study;
+}
+
+// Samples sit on the control grid t_k = k·T_c and capture_time is one of them; half a period
+// separates "at or before" from "after" without comparing floating-point times for equality.
+constexpr double kHalfControlPeriod = 0.05;  // [s]
+
+double MaxMomentumOf(const std::vector<sim::TrajectorySample>& samples, double from, double to) {
+  double peak = 0.0;
+  for (const sim::TrajectorySample& s : samples) {
+    if (s.t > from && s.t <= to) peak = std::max(peak, s.state.h_w_C.norm());
+  }
+  return peak;
+}
+
+TEST(ClosedLoop, PeaksCoverTheApproachUntilCaptureNotTheConfirmationDwell) {
+  const RunOutput run = Simulate(EverySampleStudy());
+  const sim::RunMetrics& m = run.metrics;
+  ASSERT_TRUE(m.captured) << m.message;
+  const double Tc = 0.1;                 // [s] 10 Hz
+  constexpr double kChaserMass = 50.0;   // [kg] MODEL.md
+  const double until_capture = m.capture_time + kHalfControlPeriod;
+  // Independent of the metrics code: the trajectory samples themselves.
+  const double samples_until_capture = MaxMomentumOf(run.samples, -1.0, until_capture);
+  const double samples_whole_run = MaxMomentumOf(run.samples, -1.0, 1e9);
+  double delta_v = 0.0, peak_thrust = 0.0, peak_torque = 0.0;
+  for (const sim::TrajectorySample& s : run.samples) {
+    if (s.t > m.capture_time - kHalfControlPeriod) continue;  // steps ending after capture_time
+    delta_v += s.command.F_C.norm() / kChaserMass * Tc;
+    peak_thrust = std::max(peak_thrust, s.command.F_C.cwiseAbs().maxCoeff());
+    peak_torque = std::max(peak_torque, s.command.tau_w_C.cwiseAbs().maxCoeff());
+  }
+  std::cout << "nominal: capture at " << m.capture_time << " s, peak until capture "
+            << m.peak_wheel_momentum << ", over the whole run (with the dwell) " << samples_whole_run
+            << " N m s; delta-v " << m.delta_v << " m/s\n";
+  // The same doubles through the same norm: equal, not close.
+  EXPECT_EQ(m.peak_wheel_momentum, samples_until_capture);
+  EXPECT_EQ(m.post_capture_peak_wheel_momentum, MaxMomentumOf(run.samples, until_capture, 1e9));
+  // The dwell raises the peak in the nominal case (the misalignment keeps loading the wheels
+  // while the grip point is held: ≈ 0.02 N·m·s over the 5 s); the reported peak excludes it.
+  constexpr double kDwellLoad = 0.01;  // [N·m·s], half the nominal dwell's growth
+  EXPECT_GT(samples_whole_run, m.peak_wheel_momentum + kDwellLoad);
+  // The step metrics cover the steps ending at or before capture_time. The sum runs in the same
+  // order as the simulation's; a few ulps of the ≈ 40 m/s total allow for a fused multiply.
+  constexpr double kSumRounding = 1e-12;  // relative
+  EXPECT_NEAR(m.delta_v, delta_v, kSumRounding * delta_v);
+  EXPECT_EQ(m.peak_thrust, peak_thrust);
+  EXPECT_EQ(m.peak_wheel_torque, peak_torque);
+}
+
+TEST(ClosedLoop, ADwellThatBreaksKeepsItsPeaks) {
+  // First the nominal capture time t_c; then the same run with a 0.1 s thrust kick 2 s into that
+  // dwell, which breaks the speed tolerance (20 N on 50 kg for 0.1 s: 4 cm/s against 5 mm/s).
+  const RunOutput nominal = Simulate(EverySampleStudy());
+  ASSERT_TRUE(nominal.metrics.captured) << nominal.metrics.message;
+  const double t_c = nominal.metrics.capture_time;
+  const double t_kick = t_c + 2.0;
+
+  const study::Study s = study::LoadStudyFromJson(EverySampleStudy(), "test");
+  const dynamics::Plant plant(s.simulation.plant);
+  const sim::ControlLaw sdre = study::MakeControlLaw(s.simulation, plant);
+  const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state) {
+    control::ControlStep step = sdre(t, state);
+    if (std::abs(t - t_kick) < kHalfControlPeriod) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
+    return step;
+  };
+  RunOutput run;
+  run.metrics = sim::Simulate(plant, study::InitialPlantState(s.simulation, plant), kicked,
+                              s.simulation.settings,
+                              [&run](const sim::TrajectorySample& x) { run.samples.push_back(x); });
+  const sim::RunMetrics& m = run.metrics;
+  EXPECT_TRUE(!m.captured || m.capture_time > t_kick) << "the kick did not break the dwell";
+  const double until = (m.captured ? m.capture_time : m.end_time) + kHalfControlPeriod;
+  EXPECT_EQ(m.peak_wheel_momentum, MaxMomentumOf(run.samples, -1.0, until));
+  // The broken dwell's samples count: the peak is above the unbroken run's peak until t_c.
+  EXPECT_GE(m.peak_wheel_momentum, MaxMomentumOf(run.samples, t_c, t_kick));
+  EXPECT_GT(m.peak_wheel_momentum, nominal.metrics.peak_wheel_momentum);
+  std::cout << "kicked dwell: " << (m.captured ? "recaptured at " : "not captured, ended at ")
+            << (m.captured ? m.capture_time : m.end_time) << " s, peak " << m.peak_wheel_momentum
+            << " N m s (unbroken: " << nominal.metrics.peak_wheel_momentum << ")\n";
+}
+
 TEST(ClosedLoop, PureFeedbackLeavesAStandingOffset) {
   json study = NominalStudy();
   study["control"]["sdre"]["feedforward"] = false;

@@ -85,5 +85,100 @@ TEST(WheelMomentumEvents, UnreachedThresholdChangesNothing) {
   EXPECT_EQ(watched.end_time, plain.end_time);
 }
 
+// The paper's nominal case, wheels unlimited: it captures at ≈ 270 s, and the misalignment keeps
+// loading the wheels during the 5 s confirmation dwell (2.43 → 2.45 N·m·s), which lets a limit sit
+// between the peak until capture and the peak of the whole run.
+json CapturingStudy() {
+  return json::parse(R"({
+    "schema_version": 1, "kind": "simulation", "name": "test-capturing",
+    "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
+    "chaser": {"misalignment": {"magnitude_mm": 2, "direction_C": [1, 1, 1]}},
+    "control": {"mode": "sdre", "rate_hz": 10},
+    "simulation": {"duration_s": 600, "output_step_s": 0.1}
+  })");
+}
+
+TEST(WheelMomentumEvents, ACrossingOnlyInTheConfirmationDwellNeitherStopsNorCounts) {
+  const study::Study s = study::LoadStudyFromJson(CapturingStudy(), "test");
+  const sim::RunMetrics plain = RunSpec(s.simulation);
+  ASSERT_TRUE(plain.captured) << plain.message;
+  ASSERT_GT(plain.post_capture_peak_wheel_momentum, plain.peak_wheel_momentum);
+  const double limit = 0.5 * (plain.peak_wheel_momentum + plain.post_capture_peak_wheel_momentum);
+
+  study::SimulationSpec watched = s.simulation;
+  watched.settings.wheel_momentum_threshold = limit;
+  watched.settings.stop_above_wheel_momentum = limit;
+  const sim::RunMetrics m = RunSpec(watched);
+  EXPECT_EQ(m.status, sim::RunStatus::kOk) << m.message;
+  EXPECT_TRUE(m.captured);
+  EXPECT_FALSE(m.threshold_exceeded);
+  EXPECT_EQ(m.capture_time, plain.capture_time);
+  EXPECT_EQ(m.end_time, plain.end_time);
+  EXPECT_EQ(m.peak_wheel_momentum, plain.peak_wheel_momentum);
+  EXPECT_EQ(m.post_capture_peak_wheel_momentum, plain.post_capture_peak_wheel_momentum);
+  EXPECT_EQ(m.delta_v, plain.delta_v);
+}
+
+TEST(WheelMomentumEvents, ACrossingBeforeCaptureStillStopsTheRun) {
+  const study::Study s = study::LoadStudyFromJson(CapturingStudy(), "test");
+  const sim::RunMetrics plain = RunSpec(s.simulation);
+  ASSERT_TRUE(plain.captured) << plain.message;
+  // Just below the peak until capture: crossed in the approach.
+  const double limit = plain.peak_wheel_momentum * (1.0 - 1e-4);
+  study::SimulationSpec watched = s.simulation;
+  watched.settings.wheel_momentum_threshold = limit;
+  const sim::RunMetrics full = RunSpec(watched);
+  EXPECT_TRUE(full.captured);
+  ASSERT_TRUE(full.threshold_exceeded);
+  EXPECT_LE(full.threshold_time, full.capture_time);
+  watched.settings.stop_above_wheel_momentum = limit;
+  const sim::RunMetrics stopped = RunSpec(watched);
+  EXPECT_EQ(stopped.status, sim::RunStatus::kStoppedAboveWheelMomentum) << stopped.message;
+  EXPECT_FALSE(stopped.captured);
+  EXPECT_EQ(stopped.end_time, full.threshold_time);
+  EXPECT_GT(stopped.peak_wheel_momentum, limit);
+}
+
+TEST(WheelMomentumEvents, ACrossingInADwellThatBreaksStopsTheRun) {
+  // The crossing happens 0–1.5 s into the nominal dwell; a thrust kick 2 s into it breaks the
+  // speed tolerance (20 N on 50 kg for 0.1 s: 4 cm/s against 5 mm/s), so the dwell never
+  // confirms: the crossing was part of the approach and the run stops, at the crossing.
+  const study::Study s = study::LoadStudyFromJson(CapturingStudy(), "test");
+  const dynamics::Plant plant(s.simulation.plant);
+  const dynamics::PlantState initial = study::InitialPlantState(s.simulation, plant);
+  std::vector<sim::TrajectorySample> samples;
+  const sim::RunMetrics plain =
+      sim::Simulate(plant, initial, study::MakeControlLaw(s.simulation, plant), s.simulation.settings,
+                    [&samples](const sim::TrajectorySample& x) { samples.push_back(x); });
+  ASSERT_TRUE(plain.captured) << plain.message;
+  const double t_c = plain.capture_time;
+  const double t_kick = t_c + 2.0;
+  double early_dwell_peak = 0.0;  // max |h_w| over (t_c, t_c + 1.5 s]
+  for (const sim::TrajectorySample& x : samples) {
+    if (x.t > t_c + 0.05 && x.t <= t_c + 1.5) early_dwell_peak = std::max(early_dwell_peak, x.state.h_w_C.norm());
+  }
+  ASSERT_GT(early_dwell_peak, plain.peak_wheel_momentum);
+  const double limit = 0.5 * (plain.peak_wheel_momentum + early_dwell_peak);
+
+  study::SimulationSpec watched = s.simulation;
+  watched.settings.wheel_momentum_threshold = limit;
+  watched.settings.stop_above_wheel_momentum = limit;
+  const sim::ControlLaw sdre = study::MakeControlLaw(watched, plant);
+  const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state) {
+    control::ControlStep step = sdre(t, state);
+    if (std::abs(t - t_kick) < 0.05) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
+    return step;
+  };
+  const sim::RunMetrics m = sim::Simulate(plant, initial, kicked, watched.settings);
+  EXPECT_EQ(m.status, sim::RunStatus::kStoppedAboveWheelMomentum) << m.message;
+  EXPECT_FALSE(m.captured);
+  EXPECT_GT(m.end_time, t_c);
+  EXPECT_LE(m.end_time, t_c + 1.5);
+  ASSERT_TRUE(m.threshold_exceeded);
+  EXPECT_EQ(m.threshold_time, m.end_time);
+  EXPECT_GT(m.peak_wheel_momentum, limit);
+  EXPECT_LE(m.peak_wheel_momentum, early_dwell_peak);  // as at the crossing, not after the kick
+}
+
 }  // namespace
 }  // namespace tumbledock
