@@ -74,6 +74,7 @@ search::WorstCaseSettings SettingsOf(const study::Study& s) {
   w.assumed_misalignment_follows_true = s.assumed_misalignment_follows_true;
   w.runaway_wheel_momentum = s.search.runaway_wheel_momentum;
   w.runaway_factor = s.search.runaway_factor;
+  w.warm_starts = s.search.warm_starts;  // /search/warm_starts (study/search_spec.h)
   return w;
 }
 

@@ -175,6 +175,70 @@ void UncertainSet::SetRange(const std::string& name, double lower, double upper)
   parameters.push_back(p);
 }
 
+std::vector<double> CoordinatesOf(const UncertainSet& set, const json& parameters,
+                                  std::string* why) {
+  // Campaign values are drawn inside their ranges and written with 17 digits: a relative slack
+  // of 1e-12 only forgives the last digit of a bound that was itself printed and re-read.
+  constexpr double kBoundSlack = 1e-12;
+  const auto fail = [&](const std::string& reason) {
+    if (why != nullptr) *why = reason;
+    return std::vector<double>{};
+  };
+  if (!parameters.is_object()) return fail("the point is not an object of parameter values");
+  for (const auto& [name, value] : parameters.items()) {
+    (void)value;
+    if (set.Find(name) == nullptr) return fail(name + " is varied but not part of the set");
+  }
+  const auto inside = [&](double v, double lo, double hi) {
+    const double slack = kBoundSlack * std::max({1.0, std::abs(lo), std::abs(hi)});
+    return v >= lo - slack && v <= hi + slack;
+  };
+  std::vector<double> x;
+  for (const SearchParameter& p : set.parameters) {
+    const std::size_t size = p.shape == SearchShape::kScalar ? 1 : 3;
+    if (!parameters.contains(p.name)) {
+      if (p.Searched()) return fail(p.name + " is searched but the point has no value for it");
+      continue;  // fixed and not varied: the point takes the set's value
+    }
+    const json& v = parameters[p.name];
+    std::vector<double> values;
+    if (v.is_number() && size == 1) {
+      values = {v.get<double>()};
+    } else if (v.is_array() && v.size() == size) {
+      for (const json& c : v) {
+        if (!c.is_number()) return fail(p.name + " has a non-numeric component");
+        values.push_back(c.get<double>());
+      }
+    } else {
+      return fail(p.name + " has no value of its shape (\"base\" or a wrong size)");
+    }
+    if (!p.Searched()) {
+      for (std::size_t i = 0; i < size; ++i) {
+        if (!inside(values[i], p.fixed[i], p.fixed[i])) {
+          return fail(p.name + " = " + Str(values[i]) + " differs from the set's fixed value " +
+                      Str(p.fixed[i]));
+        }
+      }
+      continue;
+    }
+    if (p.shape == SearchShape::kDirection) {
+      const double norm = std::sqrt(values[0] * values[0] + values[1] * values[1] +
+                                    values[2] * values[2]);
+      if (!(norm > 0.0)) return fail(p.name + " is not a direction (zero vector)");
+      for (double& c : values) x.push_back(c / norm);  // a unit vector lies in [−1, 1]³
+      continue;
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+      if (!inside(values[i], p.lower[i], p.upper[i])) {
+        return fail(p.name + " = " + Str(values[i]) + " is outside [" + Str(p.lower[i]) + ", " +
+                    Str(p.upper[i]) + "]");
+      }
+      x.push_back(std::clamp(values[i], p.lower[i], p.upper[i]));
+    }
+  }
+  return x;
+}
+
 SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
   SearchSpec spec;
   if (!r.Has("/search")) {
@@ -205,6 +269,24 @@ SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
       r.OptionalNumber("/search/runaway_wheel_momentum_Nms", Bounds::Positive());
   spec.runaway_factor = r.Number("/search/runaway_factor", spec.runaway_factor,
                                  Bounds{1.0, std::nullopt, std::nullopt});
+
+  if (r.Has("/search/warm_starts")) {
+    const json& starts = r.document().at(json::json_pointer("/search/warm_starts"));
+    if (kind == SearchKind::kDesign) {
+      r.AddIssue("/search/warm_starts", "only meaningful for kinds worstcase and sizing");
+    } else {
+      for (std::size_t k = 0; k < starts.size(); ++k) {
+        std::string why;
+        std::vector<double> x = CoordinatesOf(spec.uncertain, starts[k], &why);
+        if (x.empty()) {
+          r.AddIssue("/search/warm_starts/" + std::to_string(k),
+                     "not a point of /search/uncertain: " + why);
+        } else {
+          spec.warm_starts.push_back(std::move(x));
+        }
+      }
+    }
+  }
 
   if (kind == SearchKind::kDesign) {
     DesignSpec& d = spec.design;

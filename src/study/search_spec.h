@@ -80,9 +80,23 @@ struct SearchSpec {
   std::optional<double> runaway_wheel_momentum;
   double runaway_factor = 10.0;  ///< [-]
   OptimiserSettings optimiser;
+  /// Points of the uncertain set evaluated first and polished from (kinds worstcase and sizing):
+  /// /search/warm_starts, each a {parameter name: value} object as campaign records give them,
+  /// mapped to search coordinates by CoordinatesOf. A feasibility study fills it with its
+  /// campaign's worst cases, so its search is never below its sampling.
+  std::vector<std::vector<double>> warm_starts;
   DesignSpec design;   ///< kind design only
   SizingSpec sizing;   ///< kind sizing only
 };
+
+/// The search coordinates (search/worst_case.h: scalar 1, vector 3, direction 3 as the unit
+/// vector itself) of a point given as named parameter values ({"debris_spin_deg_s": 23.2,
+/// "misalignment_direction": [x, y, z], ...}: a campaign record's `parameters`). Empty, with the
+/// reason in `why`, when the point is not in `set`: a searched parameter is missing, "base" or
+/// outside its bounds, a fixed one has another value, or a parameter the set does not know
+/// (varied outside the set).
+std::vector<double> CoordinatesOf(const UncertainSet& set, const nlohmann::json& parameters,
+                                  std::string* why);
 
 enum class SearchKind { kWorstCase, kDesign, kSizing };
 
