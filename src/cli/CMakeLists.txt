@@ -1,5 +1,5 @@
 tumbledock_add_library(cli
-  SOURCES run_command.cpp report_command.cpp feasibility_command.cpp boundary_command.cpp search_commands.cpp
+  SOURCES run_command.cpp report_command.cpp feasibility_command.cpp feasibility_parts.cpp boundary_command.cpp search_commands.cpp
   DEPS tumbledock::report tumbledock::study tumbledock::feasibility tumbledock::boundary_study tumbledock::search)
 target_compile_definitions(tumbledock_cli PRIVATE TUMBLEDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <limits>
+#include <map>
 #include <sstream>
 
-#include "core/error.h"
-#include "feasibility/requirements.h"
+#include "cli/feasibility_parts.h"
+#include "core/atomic_file.h"
+#include "feasibility/evidence.h"
+#include "feasibility/quality.h"
+#include "feasibility/requirement_table.h"
+#include "feasibility/wheel_recommendation.h"
+#include "feasibility/wheel_verification.h"
 #include "report/html_report.h"
 #include "report/report_writer.h"
 #include "study/json_io.h"
@@ -18,215 +22,161 @@ namespace tumbledock::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using feasibility::EvidenceRecord;
 using nlohmann::json;
 
-/// The sections each part's kind reads besides the base simulation sections.
-const std::vector<std::string>& ComposedSections() {
-  static const std::vector<std::string> kSections = {"campaign", "search", "boundary"};
-  return kSections;
-}
+/// Campaign cases handed to the searches as warm starts: the worst few suffice for "search ≥
+/// sampling" (the worst one alone guarantees it); more would spend the search's budget.
+constexpr std::size_t kCampaignWarmStarts = 3;
 
-struct Part {
-  std::string name;
-  std::string kind;
-  std::string description;
-  bool enabled = true;
-  bool lift_limits = true;
-  std::vector<std::string> sections;  ///< composed sections it keeps
-};
-
-std::vector<Part> Parts(const study::Study& s) {
-  const study::FeasibilityParts& p = s.feasibility.parts;
-  return {
-      {"nominal", "simulation",
-       "The nominal docking of the debris as described, actuator limits lifted: the demands of "
-       "the nominal case.",
-       true, true, {}},
-      {"montecarlo", "montecarlo",
-       "Monte Carlo over the uncertainty (the campaign section), actuator limits lifted: the "
-       "spread of the demands and the cases that set them.",
-       p.montecarlo, true, {"campaign"}},
-      {"worstcase", "worstcase",
-       "NLopt worst-case search over the search section's uncertain set, limits lifted: the "
-       "largest demanded wheel momentum found and the point that demands it.",
-       p.worstcase, true, {"search"}},
-      {"boundary", "boundary",
-       "The critical debris spin at which the worst case first saturates H_max, over the boundary "
-       "section's coordinates (H_max kept: the boundary is where it is reached).",
-       p.boundary, false, {"search", "boundary"}},
-      {"sizing", "sizing",
-       "The smallest wheel (momentum and torque) whose worst case captures without saturating, "
-       "with the search section's margin, verified by re-simulation with that wheel.",
-       p.sizing, true, {"search"}},
-  };
-}
-
-/// The section a part cannot run without ("" when it has all it needs).
-std::string MissingSection(const study::Study& s, const Part& part) {
-  for (const std::string& section : part.sections) {
-    if (!s.resolved.contains(section)) return section;
-  }
-  return "";
-}
+constexpr const char kEvidenceFile[] = "evidence.jsonl";
 
 json ReadReport(const std::string& dir) {
   return study::ReadJsonFile((fs::path(dir) / "report.json").string());
 }
 
-/// The demands of one run's metrics (simulation result or campaign record metrics).
-void ObserveRun(const json& m, const std::string& label, bool box_envelope,
-                std::vector<feasibility::Requirement>* table) {
-  const auto number = [&](const char* key) {
-    return m.contains(key) && m[key].is_number() ? m[key].get<double>()
-                                                 : std::numeric_limits<double>::quiet_NaN();
-  };
-  (*table)[0].Observe(number(box_envelope ? "peak_wheel_momentum_per_wheel" : "peak_wheel_momentum"),
-                      label);
-  (*table)[1].Observe(number("peak_wheel_torque"), label);
-  (*table)[2].Observe(number("peak_thrust"), label);
-  if (m.value("captured", false)) {
-    (*table)[3].Observe(number("capture_time_s"), label);
-  } else {
-    (*table)[3].ObserveUnbounded(label, "did not capture (" + m.value("status", std::string("?")) +
-                                            ")");
+std::optional<double> NumberAt(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
+  return j[key].get<double>();
+}
+
+/// The campaign's records that are points of the search's uncertain set, largest wheel demand
+/// first (captured or not: the search must reach the campaign's largest demand).
+std::vector<const EvidenceRecord*> CampaignPointsInSet(const std::vector<EvidenceRecord>& evidence,
+                                                       const study::UncertainSet& set) {
+  std::vector<const EvidenceRecord*> in_set;
+  for (const EvidenceRecord& r : evidence) {
+    if (r.source != "montecarlo" || !r.peak_wheel_momentum) continue;
+    std::string why;
+    if (!study::CoordinatesOf(set, r.parameters, &why).empty()) in_set.push_back(&r);
   }
-  (*table)[4].Observe(number("delta_v"), label);
+  std::stable_sort(in_set.begin(), in_set.end(), [](const EvidenceRecord* a, const EvidenceRecord* b) {
+    return *a->peak_wheel_momentum > *b->peak_wheel_momentum;
+  });
+  return in_set;
 }
 
-std::vector<feasibility::Requirement> EmptyTable(const study::Study& s) {
-  const dynamics::ActuatorLimits& limits = s.simulation.plant.limits;
-  const bool box = limits.envelope == dynamics::WheelEnvelope::kBox;
-  return {
-      {"wheel_momentum", "N·m·s",
-       std::string("peak demanded wheel momentum ") + (box ? "max_i |h_w,i| (box envelope)" : "|h_w| (ball envelope)") +
-           " vs H_max", limits.wheel_momentum},
-      {"wheel_torque", "N·m", "peak wheel torque max_i |τ_w,i| vs the per-wheel limit",
-       limits.wheel_torque},
-      {"thrust_per_axis", "N", "peak thrust max_i |F_C,i| vs the per-axis limit",
-       limits.thrust_per_axis},
-      {"capture_time", "s", "confirmed capture time vs the latest acceptable",
-       s.feasibility.capture_time_max},
-      {"delta_v", "m/s", "approach delta-v ∫|F|/m dt vs the budget", s.feasibility.delta_v_max},
-  };
-}
-
-/// Key numbers of a simulation part (its full result is in its own report.json).
-json SimulationSummary(const json& r) {
-  return json{{"status", r["status"]},
-              {"captured", r["captured"]},
-              {"capture_time_s", r["capture_time_s"]},
-              {"peak_wheel_momentum_Nms", r["peak_wheel_momentum"]},
-              {"peak_wheel_momentum_per_wheel_Nms", r["peak_wheel_momentum_per_wheel"]},
-              {"peak_wheel_torque_Nm", r["peak_wheel_torque"]},
-              {"peak_thrust_N", r["peak_thrust"]},
-              {"delta_v_m_s", r["delta_v"]}};
-}
-
-double NaN() { return std::numeric_limits<double>::quiet_NaN(); }
-
-json WorstCaseSummary(const json& r) {
-  const json& w = r["worst"];
-  return json{{"worst_peak_demanded_wheel_momentum_Nms", w["peak_demanded_wheel_momentum"]},
-              {"worst_peak_wheel_torque_Nm", w["peak_wheel_torque"]},
-              {"worst_captured", w["captured"]},
-              {"worst_capture_time_s", w["capture_time"]},
-              {"worst_status", w["status"]},
-              {"worst_parameters", w["parameters"]},
-              {"evaluations", r["evaluations"]},
-              {"stop_reason", r["stop_reason"]},
-              {"physical_lower_bound_Nms", r.value("physical_lower_bound", json())}};
-}
-
-json SizingSummary(const json& r) {
-  return json{{"required_wheel_momentum_Nms", r["required_wheel_momentum"]},
-              {"recommended_wheel_momentum_Nms", r["recommended_wheel_momentum"]},
-              {"required_wheel_torque_Nm", r["required_wheel_torque"]},
-              {"recommended_wheel_torque_Nm", r["recommended_wheel_torque"]},
-              {"sizing_margin", r["margin"]},
-              {"physical_lower_bound_Nms", r["physical_lower_bound"]},
-              {"verified_with_recommended_wheel", r["verification"]["verified"]},
-              {"worst_case_captures", r["verification"].value("worst_case_captures", false)},
-              {"evaluations", r["evaluations"]}};
-}
-
-json BoundarySummary(const json& r) {
-  const json& b = r["boundary"];
-  json out{{"points_with_root", b["points_with_root"]},
-           {"censored_points", b["censored_points"]},
-           {"physical_bound_deg_s", b["physical_bound_deg_s"]},
-           {"fit_status", r["fit"].value("status", std::string(""))},
-           {"verification_correct_fraction", r["verification"].value("correct_fraction", json())},
-           {"simulations", r.value("simulations", json())}};
-  json crit = json::array();
-  for (const json& p : r["points"]) {
-    if (p["omega_crit"].is_number()) crit.push_back(p["omega_crit"]);
+/// Numerical failures of a part's records: {failed runs, Riccati failures inside runs}.
+std::pair<long, long> NumericalFailures(const std::vector<EvidenceRecord>& evidence,
+                                        const std::string& source) {
+  long failed = 0, riccati = 0;
+  for (const EvidenceRecord& r : evidence) {
+    if (r.source != source) continue;
+    failed += r.numerical_failure ? 1 : 0;
+    riccati += r.riccati_failures;
   }
-  if (!crit.empty()) {
-    double lo = crit[0].get<double>(), hi = lo;
-    for (const json& c : crit) {
-      lo = std::min(lo, c.get<double>());
-      hi = std::max(hi, c.get<double>());
+  return {failed, riccati};
+}
+
+/// The quality gates of one part that ran (feasibility/quality.h).
+feasibility::PartQuality QualityOf(const std::string& kind, const std::string& name,
+                                   const json& result, const std::vector<EvidenceRecord>& evidence,
+                                   std::optional<double> campaign_largest_in_set) {
+  feasibility::PartQuality q;
+  const auto [failed, riccati] = NumericalFailures(evidence, name);
+  feasibility::CheckNumericalFailures(failed, riccati, &q);
+  if (kind == "montecarlo") {
+    const json& f = result["summary"]["feasible_fraction"];
+    feasibility::CheckCampaign(f.value("lower_95", 0.0), f.value("upper_95", 1.0),
+                               result["summary"].value("finished_cases", 0L), &q);
+  } else if (kind == "worstcase" || kind == "sizing") {
+    const json random = result.value("random", json());
+    std::optional<double> margin_over_random;
+    if (random.is_object()) margin_over_random = NumberAt(random, "search_objective_minus_random");
+    feasibility::CheckSearch(result["worst"].value("peak_demanded_wheel_momentum", 0.0),
+                             campaign_largest_in_set, margin_over_random,
+                             result.value("stop_reason", std::string("")), &q);
+  } else if (kind == "boundary") {
+    std::optional<double> lo, hi;
+    for (const json& p : result["points"]) {
+      if (!p["omega_crit"].is_number()) continue;
+      const double w = p["omega_crit"].get<double>();
+      lo = lo ? std::min(*lo, w) : w;
+      hi = hi ? std::max(*hi, w) : w;
     }
-    out["omega_crit_min_deg_s"] = lo;
-    out["omega_crit_max_deg_s"] = hi;
+    std::optional<double> range;
+    if (lo) range = *hi - *lo;
+    feasibility::CheckBoundary(NumberAt(result["fit"], "cv_rms"), range,
+                               NumberAt(result["verification"], "correct_fraction"), &q);
   }
-  return out;
+  return q;
 }
 
-json CampaignSummary(const json& r) {
-  const json& sm = r["summary"];
-  json out{{"cases", sm["planned_cases"]},
-           {"status_counts", sm["status_counts"]},
-           {"captured_cases", sm.value("captured", json())},
-           {"peak_wheel_momentum_Nms", sm["peak_wheel_momentum"].value("quantiles", json::object())},
-           {"correlation_with_peak_wheel_momentum", sm["correlation_with_peak_wheel_momentum"]}};
-  if (sm["worst_case"].is_object()) out["worst_case_index"] = sm["worst_case"].value("index", json());
-  return out;
+/// result.evidence: what the body of evidence holds, per source, and what it leaves out.
+json EvidenceSummary(const std::vector<EvidenceRecord>& evidence, long boundary_simulations) {
+  json by_source = json::object();
+  long captured = 0;
+  for (const EvidenceRecord& r : evidence) {
+    json& s = by_source[r.source];
+    if (s.is_null()) s = json{{"records", 0}, {"captured", 0}};
+    s["records"] = s["records"].get<long>() + 1;
+    s["captured"] = s["captured"].get<long>() + (r.captured ? 1 : 0);
+    captured += r.captured ? 1 : 0;
+  }
+  json not_used = json::object();
+  if (boundary_simulations > 0) {
+    not_used["boundary"] = std::to_string(boundary_simulations) +
+                           " simulations: at spins outside the mission's set, envelope on, stopped "
+                           "at the first saturation, no capture outcome recorded";
+  }
+  return json{{"records", static_cast<long>(evidence.size())},
+              {"captured", captured},
+              {"not_captured", static_cast<long>(evidence.size()) - captured},
+              {"by_source", by_source},
+              {"not_used", not_used},
+              {"file", kEvidenceFile}};
+}
+
+json RecommendationJson(const feasibility::WheelRecommendation& w,
+                        const std::optional<feasibility::WheelVerification>& v) {
+  const auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+  json j{{"definition",
+          "margin × the largest demand of the cases that capture, over all evaluations of the "
+          "run; verified by re-simulating that case with the recommended wheel and the other "
+          "limits kept"},
+         {"margin", w.margin},
+         {"required_wheel_momentum_Nms", opt(w.required_wheel_momentum)},
+         {"recommended_wheel_momentum_Nms", opt(w.recommended_wheel_momentum)},
+         {"set_by", w.set_by},
+         {"required_wheel_torque_Nm", opt(w.required_wheel_torque)},
+         {"recommended_wheel_torque_Nm", opt(w.recommended_wheel_torque)},
+         {"torque_set_by", w.torque_set_by},
+         {"captured_records", w.captured_records},
+         {"verified", v ? v->verified : false},
+         {"verification", v ? v->ToJson() : json(nullptr)}};
+  if (w.worst_captured) j["set_by_parameters"] = w.worst_captured->parameters;
+  return j;
+}
+
+std::string RecommendationSentence(const feasibility::WheelRecommendation& w,
+                                   const std::optional<feasibility::WheelVerification>& v) {
+  std::ostringstream o;
+  if (!w.Available()) return "no case captured, so no wheel can be recommended";
+  o << "recommended wheel H_max = " << *w.recommended_wheel_momentum << " N·m·s ("
+    << w.margin << " × the largest captured demand " << *w.required_wheel_momentum
+    << ", set by " << w.set_by << ")";
+  if (w.recommended_wheel_torque) o << " and " << *w.recommended_wheel_torque << " N·m per wheel";
+  if (v) {
+    o << "; " << (v->verified ? "verified" : "NOT verified: " + v->why_not)
+      << " when that case is re-simulated with it";
+  }
+  return o.str();
 }
 
 }  // namespace
 
-json PartStudyJson(const study::Study& s, const std::string& part, const std::string& kind,
-                   bool lift_limits) {
-  json doc = s.resolved;
-  doc["kind"] = kind;
-  doc["name"] = s.name + "-" + part;
-  doc["description"] = "Part '" + part + "' of the feasibility study " + s.name + ".";
-  doc.erase("feasibility");
-  const std::vector<Part> parts = Parts(s);
-  std::vector<std::string> keep;
-  for (const Part& p : parts) if (p.name == part) keep = p.sections;
-  for (const std::string& section : ComposedSections()) {
-    if (std::find(keep.begin(), keep.end(), section) == keep.end()) doc.erase(section);
-  }
-  // Only the sizing part reads the sizing settings of the shared search section.
-  if (kind != "sizing" && doc.contains("search")) doc["search"].erase("sizing");
-  // The boundary fixes the spin magnitude and its coordinates at each point: the rest of the set
-  // is what its inner worst case is taken over (study.cpp reads it the same way).
-  if (kind == "boundary" && doc.contains("search") && doc["search"].contains("uncertain")) {
-    json& uncertain = doc["search"]["uncertain"];
-    uncertain.erase("debris_spin_deg_s");
-    for (auto it = doc["boundary"]["coordinates"].begin(); it != doc["boundary"]["coordinates"].end(); ++it) {
-      uncertain.erase(it.key());
-    }
-  }
-  if (lift_limits) {
-    doc["actuators"]["wheel_momentum_max_Nms"] = nullptr;
-    doc["actuators"]["wheel_torque_max_Nm"] = nullptr;
-    doc["actuators"]["thrust_max_N"] = nullptr;
-  }
-  return doc;
-}
-
 int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptions& options,
                    report::Provenance provenance) {
   const bool box = s.simulation.plant.limits.envelope == dynamics::WheelEnvelope::kBox;
-  std::vector<feasibility::Requirement> table = EmptyTable(s);
+  std::vector<EvidenceRecord> evidence;  // the one body of evidence, in part order
   json parts = json::object();
-  long simulations = 0;
-  const std::vector<Part> list = Parts(s);
+  std::map<std::string, feasibility::PartQuality> quality;
+  std::optional<double> campaign_largest_in_set;
+  json warm_starts = json::array();
+  long simulations = 0, boundary_simulations = 0;
+  const std::vector<FeasibilityPart> list = FeasibilityParts(s);
   int index = 0;
-  for (const Part& part : list) {
+  for (const FeasibilityPart& part : list) {
     ++index;
     json entry{{"kind", part.kind}, {"directory", part.name}, {"description", part.description}};
     const std::string missing = MissingSection(s, part);
@@ -244,8 +194,13 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
     }
     const auto start = std::chrono::steady_clock::now();
     try {
-      const study::Study sub =
-          study::LoadStudyFromJson(PartStudyJson(s, part.name, part.kind, part.lift_limits), s.file);
+      json doc = PartStudyJson(s, part.name, part.kind, part.lift_limits);
+      // Search ≥ sampling: the searches start from the campaign's worst points over their set.
+      if ((part.kind == "worstcase" || part.kind == "sizing") && !warm_starts.empty()) {
+        doc["search"]["warm_starts"] = warm_starts;
+        entry["warm_starts_from_campaign"] = warm_starts.size();
+      }
+      const study::Study sub = study::LoadStudyFromJson(doc, s.file);
       RunOptions o = options;
       o.out_dir = part_dir;
       o.resume = false;
@@ -267,38 +222,39 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
       const json& r = report["result"];
       entry["files"] = json::object();
       for (auto it = r["files"].begin(); it != r["files"].end(); ++it) entry["files"][it.key()] = it.value();
+      entry["summary"] = PartSummary(part.kind, r);
+
+      // Read back every run of the part into the body of evidence.
+      std::vector<EvidenceRecord> records;
       if (part.kind == "simulation") {
-        ObserveRun(r, part.name, box, &table);
-        entry["summary"] = SimulationSummary(r);
-        ++simulations;
+        records.push_back(feasibility::FromSimulationResult(r, part.name, box));
       } else if (part.kind == "montecarlo") {
-        std::ifstream in(fs::path(part_dir) / "cases.jsonl");
-        std::string line;
-        while (std::getline(in, line)) {
-          const json record = json::parse(line);
-          json metrics = record.value("metrics", json::object());
-          metrics["status"] = record["status"];
-          ObserveRun(metrics, part.name + " case " + record["index"].dump(), box, &table);
-          ++simulations;
-        }
-        entry["summary"] = CampaignSummary(r);
+        records = feasibility::ReadCampaignEvidence(
+            (fs::path(part_dir) / "cases.jsonl").string(), part.name, box);
       } else if (part.kind == "worstcase" || part.kind == "sizing") {
-        // The worst point's demands (search/worst_case.h: envelope lifted; thrust and delta-v
-        // are not part of a search point's outcome, the nominal and Monte Carlo parts give them).
-        const json& w = r["worst"];
-        const std::string label = part.name + " worst point";
-        table[0].Observe(w.value("peak_demanded_wheel_momentum", NaN()), label);
-        table[1].Observe(w.value("peak_wheel_torque", NaN()), label);
-        if (w.value("captured", false)) {
-          table[3].Observe(w["capture_time"].get<double>(), label);
-        } else {
-          table[3].ObserveUnbounded(label, "did not capture (" + w.value("status", std::string("?")) + ")");
-        }
-        entry["summary"] = part.kind == "worstcase" ? WorstCaseSummary(r) : SizingSummary(r);
-        simulations += r.value("simulations", r.value("evaluations", 0L));
+        records = feasibility::ReadSearchEvidence(
+            (fs::path(part_dir) / "evaluations.jsonl").string(), part.name);
       } else if (part.kind == "boundary") {
-        entry["summary"] = BoundarySummary(r);
-        simulations += r.value("simulations", 0L);
+        boundary_simulations = r.value("simulations", 0L);
+      }
+      simulations += part.kind == "boundary" ? boundary_simulations
+                     : part.kind == "sizing" ? r.value("evaluations", 0L)
+                                             : static_cast<long>(records.size());
+      evidence.insert(evidence.end(), records.begin(), records.end());
+      entry["evidence_records"] = static_cast<long>(records.size());
+
+      if (part.kind == "montecarlo" && s.resolved.contains("search")) {
+        const std::vector<const EvidenceRecord*> in_set =
+            CampaignPointsInSet(evidence, s.search.uncertain);
+        if (!in_set.empty()) campaign_largest_in_set = in_set.front()->peak_wheel_momentum;
+        for (std::size_t i = 0; i < in_set.size() && i < kCampaignWarmStarts; ++i) {
+          warm_starts.push_back(in_set[i]->parameters);
+        }
+        entry["cases_in_search_set"] = static_cast<long>(in_set.size());
+      }
+      quality[part.name] = QualityOf(part.kind, part.name, r, evidence, campaign_largest_in_set);
+      if ((part.kind == "worstcase" || part.kind == "sizing") && campaign_largest_in_set) {
+        entry["campaign_largest_in_set_Nms"] = *campaign_largest_in_set;
       }
       entry["status"] = "ran";
     } catch (const std::exception& e) {
@@ -306,46 +262,80 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
       // (not_evaluated → infeasible), so a failure never passes for a pass.
       entry["status"] = "failed";
       entry["message"] = e.what();
+      quality[part.name].Low(std::string("the part failed: ") + e.what());
       std::cerr << s.name << ": part " << part.name << " failed: " << e.what() << "\n";
     }
+    entry["quality"] = quality[part.name].ToJson();
     entry["wall_time_s"] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     parts[part.name] = entry;
   }
 
-  const double m = s.feasibility.margin_required;
-  feasibility::Assessment assessment = feasibility::Assess(table, m);
-  if (parts.contains("sizing") && parts["sizing"]["status"] == "ran") {
-    // What wheel would do: the answer an analyst wants next to a verdict on the wheels.
-    const json& z = parts["sizing"]["summary"];
-    std::ostringstream w;
-    w << "; sizing recommends H_max = " << z["recommended_wheel_momentum_Nms"].get<double>()
-      << " N·m·s and " << z["recommended_wheel_torque_Nm"].get<double>() << " N·m per wheel ("
-      << (z["verified_with_recommended_wheel"].get<bool>() ? "no saturation" : "SATURATES")
-      << " when the worst case is re-simulated with it"
-      << (z["worst_case_captures"].get<bool>()
-              ? ")"
-              : "; that worst case does not capture within the time limit whatever the wheel)");
-    assessment.reason += w.str();
+  // The table, the recommendation and the verdict: all from the one body of evidence.
+  const dynamics::ActuatorLimits& limits = s.simulation.plant.limits;
+  feasibility::Capacities capacities;
+  capacities.wheel_momentum = limits.wheel_momentum;
+  capacities.wheel_torque = limits.wheel_torque;
+  capacities.thrust_per_axis = limits.thrust_per_axis;
+  capacities.capture_time = s.feasibility.capture_time_max;
+  capacities.delta_v = s.feasibility.delta_v_max;
+  capacities.box_envelope = box;
+  const feasibility::RequirementTable table = feasibility::BuildRequirementTable(evidence, capacities);
+
+  const feasibility::WheelRecommendation wheel =
+      feasibility::RecommendWheel(evidence, s.search.sizing.margin);
+  std::optional<feasibility::WheelVerification> verification;
+  if (wheel.Available() && wheel.worst_captured) {
+    verification = feasibility::VerifyWheel(s.simulation, wheel.worst_captured->parameters,
+                                            *wheel.recommended_wheel_momentum,
+                                            wheel.recommended_wheel_torque,
+                                            s.assumed_misalignment_follows_true);
+    ++simulations;
   }
+
+  const double m = s.feasibility.margin_required;
+  feasibility::Assessment assessment = feasibility::Assess(table.rows, m);
+  std::vector<std::string> low;
+  for (const auto& [name, q] : quality) {
+    if (q.ok) continue;
+    std::string why;
+    for (const std::string& reason : q.reasons) why += (why.empty() ? "" : "; ") + reason;
+    low.push_back(name + " (" + why + ")");
+  }
+  std::string confidence_reason;
+  for (const std::string& l : low) confidence_reason += (confidence_reason.empty() ? "" : ", ") + l;
+  assessment.reason += "; " + RecommendationSentence(wheel, verification);
+  if (!low.empty()) assessment.reason += "; low confidence: " + confidence_reason;
+
+  std::string evidence_text;
+  for (const EvidenceRecord& r : evidence) evidence_text += r.ToJson().dump() + "\n";
+  WriteFileAtomically((fs::path(dir) / kEvidenceFile).string(), evidence_text);
+
   json requirements = json::array();
-  for (const feasibility::Requirement& r : table) requirements.push_back(r.ToJson(m));
+  for (const feasibility::Requirement& r : table.rows) requirements.push_back(r.ToJson(m));
   const json result{{"verdict", feasibility::ToString(assessment.verdict)},
                     {"verdict_reason", assessment.reason},
+                    {"confidence", low.empty() ? "normal" : "low"},
+                    {"confidence_reason", low.empty() ? "every part passed its quality gate"
+                                                      : "quality low in: " + confidence_reason},
+                    {"quality_rules", feasibility::QualityRules()},
                     {"verdict_rules", feasibility::VerdictRules()},
                     {"margin_definition", feasibility::MarginDefinition()},
                     {"margin_required", m},
                     {"requirements", requirements},
+                    {"not_captured", table.not_captured.ToJson()},
+                    {"wheel_recommendation", RecommendationJson(wheel, verification)},
+                    {"evidence", EvidenceSummary(evidence, boundary_simulations)},
                     {"parts", parts},
                     {"simulations", simulations},
                     {"units", {{"margin_required", "-"}, {"wall_time_s", "s"}}},
-                    {"files", json::object()}};
+                    {"files", {{"evidence", kEvidenceFile}}}};
   provenance.end = std::chrono::system_clock::now();
   report::WriteReport(dir, "feasibility", s.resolved, provenance, result);
   if (!options.quiet) {
-    std::cerr << s.name << ": verdict " << feasibility::ToString(assessment.verdict) << " ("
-              << assessment.reason << ")\nwrote " << (fs::path(dir) / "report.json").string()
-              << "\n";
+    std::cerr << s.name << ": verdict " << feasibility::ToString(assessment.verdict)
+              << (low.empty() ? "" : " (low confidence)") << " (" << assessment.reason
+              << ")\nwrote " << (fs::path(dir) / "report.json").string() << "\n";
   }
   return kExitSuccess;
 }

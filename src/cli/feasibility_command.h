@@ -1,11 +1,16 @@
 #pragma once
 /// `tumbledock run` for a feasibility study (kind feasibility, study/feasibility_spec.h): runs
-/// each part as its own study kind into DIR/<part>/ (a full report there: report.json,
-/// report.html, figures), gathers the demands of every case into the requirement table
-/// (feasibility/requirements.h) and writes DIR/report.json with the verdict.
+/// each part (cli/feasibility_parts.h) as its own study kind into DIR/<part>/ (a full report
+/// there: report.json, report.html, figures), the searches warm-started from the campaign's
+/// worst cases over their set; reads every run of every part back into one body of evidence
+/// (feasibility/evidence.h, written to DIR/evidence.jsonl) and computes from it the requirement
+/// table (feasibility/requirement_table.h), the wheel recommendation and its verification
+/// (feasibility/wheel_recommendation.h, wheel_verification.h), each part's quality gate
+/// (feasibility/quality.h) and the verdict with its confidence; writes DIR/report.json.
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/feasibility_parts.h"
 #include "report/provenance.h"
 #include "study/study.h"
 
@@ -13,11 +18,5 @@ namespace tumbledock::cli {
 
 int RunFeasibility(const study::Study& study, const std::string& dir, const RunOptions& options,
                    report::Provenance provenance);
-
-/// The study a part runs: the feasibility study's resolved sections with kind `kind`, the
-/// sections that kind does not read removed and, with `lift_limits`, the actuator limits
-/// lifted (so the part measures demands). Exposed for tests.
-nlohmann::json PartStudyJson(const study::Study& study, const std::string& part,
-                             const std::string& kind, bool lift_limits);
 
 }  // namespace tumbledock::cli

@@ -40,6 +40,7 @@ void Requirement::Observe(double demand, const std::string& case_label) {
   if (!required_ || demand > *required_) {
     required_ = demand;
     if (!unbounded_) set_by_ = case_label;
+    largest_by_ = case_label;
   }
 }
 
@@ -50,6 +51,42 @@ void Requirement::ObserveUnbounded(const std::string& case_label, const std::str
     set_by_ = case_label;
     unbounded_why_ = why;
   }
+}
+
+std::string NonCaptureSummary::Text() const {
+  if (count == 0) return "";
+  std::ostringstream o;
+  o << count << (count == 1 ? " case did" : " cases did") << " not capture (";
+  bool first = true;
+  for (const auto& [reason, n] : reasons) {
+    o << (first ? "" : "; ") << reason << ": " << n;
+    first = false;
+  }
+  if (!worst.empty()) {
+    o << "; largest demand first: ";
+    for (std::size_t i = 0; i < worst.size(); ++i) o << (i ? ", " : "") << worst[i];
+  }
+  o << ")";
+  return o.str();
+}
+
+nlohmann::json NonCaptureSummary::ToJson() const {
+  return nlohmann::json{{"count", count}, {"reasons", reasons}, {"exceeds", exceeds},
+                        {"worst", worst}};
+}
+
+std::string Requirement::Summary() const {
+  std::ostringstream o;
+  if (name_ == "capture_time") {
+    if (required_) o << "latest capture " << *required_ << " " << unit_ << ", by " << largest_by_;
+    else o << "no case captured";
+  } else if (required_) {
+    o << "largest captured demand " << *required_ << " " << unit_ << ", set by " << largest_by_;
+  } else {
+    o << "no capturing case reported it";
+  }
+  if (not_captured_.count > 0) o << "; " << not_captured_.Text();
+  return o.str();
 }
 
 std::optional<double> Requirement::Margin() const {
@@ -78,7 +115,10 @@ nlohmann::json Requirement::ToJson(double margin_required) const {
          {"margin", margin ? json(*margin) : json(nullptr)},
          {"status", ToString(Status(margin_required))},
          {"set_by", set_by_},
-         {"observations", observations_}};
+         {"observations", observations_},
+         {"demand_of", "captured cases"},
+         {"summary", Summary()},
+         {"not_captured", not_captured_.ToJson()}};
   if (unbounded_) j["unbounded"] = unbounded_why_;
   if (unbounded_ && required_) j["largest_finite"] = *required_;
   return j;
@@ -118,7 +158,9 @@ std::string VerdictRules() {
 
 std::string MarginDefinition() {
   return "(available − required) / available, the fraction of the capacity left over the "
-         "largest demand found (nominal, Monte Carlo cases, worst-case search)";
+         "largest demand of the cases that capture, over all evaluations of the run (nominal, "
+         "Monte Carlo cases, every worst-case and sizing search evaluation); cases that do not "
+         "capture are counted separately and make capture_time not met";
 }
 
 }  // namespace tumbledock::feasibility

@@ -1,8 +1,12 @@
 #pragma once
 /// The requirement table and verdict of a feasibility study (kind "feasibility").
 ///
-/// A requirement compares the largest demand found over every case the study ran (the nominal
-/// docking, each Monte Carlo case, the worst-case search's worst point) with what the mission has:
+/// A requirement compares the largest demand of the cases that CAPTURE, over every run of the
+/// study (feasibility/evidence.h: nominal, each Monte Carlo case, every search evaluation), with
+/// what the mission has. A case that does not capture even with the limits lifted has no wheel
+/// size that makes it capture: its demand (which grows with the run's length) is never a
+/// requirement. Such cases are counted with their reasons beside each row (NonCaptureSummary) and
+/// make the capture-time requirement not_met, so the verdict is infeasible whatever the wheel:
 ///
 ///   margin = (available − required) / available        [-], the fraction of capacity left
 ///
@@ -16,6 +20,7 @@
 ///   not_evaluated  no case produced the quantity (all failed): judged not_met (unknown demand)
 /// Verdict: infeasible if any requirement is not_met or not_evaluated; else marginal if any is
 /// marginal; else feasible.
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -29,6 +34,20 @@ const char* ToString(RequirementStatus status);
 enum class Verdict { kFeasible, kMarginal, kInfeasible };
 const char* ToString(Verdict verdict);
 
+/// The cases that did not capture (reported beside the requirements, never sized for).
+struct NonCaptureSummary {
+  /// Labels listed, largest wheel-momentum demand first: enough to find the cases, short enough
+  /// to read in a table cell.
+  static constexpr std::size_t kWorstListed = 3;
+  long count = 0;
+  std::map<std::string, long> reasons;  ///< reason (evidence.h NotCapturedReason) → cases
+  std::map<std::string, long> exceeds;  ///< requirement name → cases whose demand exceeds it
+  std::vector<std::string> worst;       ///< at most kWorstListed labels
+  /// "6 cases did not capture (time limit: 6; worst: montecarlo case 9, ...)"; "" when none.
+  std::string Text() const;
+  nlohmann::json ToJson() const;
+};
+
 /// The largest demand seen so far, and the case that set it.
 class Requirement {
  public:
@@ -39,6 +58,13 @@ class Requirement {
   void Observe(double demand, const std::string& case_label);
   /// A case whose demand is unbounded (capture time of a run that never captured).
   void ObserveUnbounded(const std::string& case_label, const std::string& why);
+
+  /// The non-capturing cases of the evidence, reported with this row (ToJson: not_captured and
+  /// the summary sentence). Does not change the row's status.
+  void NoteNotCaptured(const NonCaptureSummary& summary) { not_captured_ = summary; }
+  /// "largest captured demand 7.1 N·m·s, set by montecarlo case 3; 6 cases did not capture
+  /// (time limit: 6; ...)".
+  std::string Summary() const;
 
   /// (available − required)/available; none when unconstrained, not evaluated or unbounded.
   std::optional<double> Margin() const;
@@ -51,7 +77,8 @@ class Requirement {
   const std::string& set_by() const { return set_by_; }
   long observations() const { return observations_; }
 
-  /// {name, description, unit, required, available, margin, status, set_by, observations}.
+  /// {name, description, unit, required, available, margin, status, set_by, observations,
+  /// demand_of, summary, not_captured}.
   nlohmann::json ToJson(double margin_required) const;
 
  private:
@@ -60,8 +87,10 @@ class Requirement {
   std::optional<double> required_;
   bool unbounded_ = false;
   std::string set_by_;
+  std::string largest_by_;  ///< the case of the largest finite demand (set_by_ unless unbounded)
   std::string unbounded_why_;
   long observations_ = 0;
+  NonCaptureSummary not_captured_;
 };
 
 /// The verdict of a requirement table (rules above) and a one-line reason naming the

@@ -34,6 +34,7 @@ table{border-collapse:collapse;margin:.6em 0;font-size:.92em}
 th,td{border:1px solid #bbb;padding:.25em .6em;text-align:left;vertical-align:top}
 th{background:#eee}td.num{text-align:right;font-family:"DejaVu Sans Mono",monospace}
 tr.bad td{background:#fbe3e4}tr.warn td{background:#fff6d5}tr.good td{background:#eef8ee}
+p.bad{background:#fbe3e4;padding:.3em .6em}p.good{background:#eef8ee;padding:.3em .6em}.confidence{color:#b35806}
 figure{margin:1em 0;page-break-inside:avoid}figure img{max-width:100%;border:1px solid #ddd}
 figcaption{color:#444;font-size:.9em}
 pre{background:#f6f6f6;padding:.6em;overflow-x:auto;font-size:.8em}
@@ -202,16 +203,44 @@ std::string VerdictSection(const json& result) {
       verdict == "feasible" ? "feasible" : verdict == "marginal" ? "marginal" : "infeasible";
   std::string html = "<div class=\"verdict " + css + "\" id=\"verdict\">Verdict: " +
                      HtmlEscape(verdict);
+  const bool low = result.value("confidence", std::string("")) == "low";
+  if (low) html += " <span class=\"confidence\" id=\"confidence\">(low confidence)</span>";
   if (result.contains("verdict_reason")) html += "<small>" + Esc(result["verdict_reason"]) + "</small>";
+  if (low && result.contains("confidence_reason")) {
+    html += "<small>Low confidence: " + Esc(result["confidence_reason"]) + "</small>";
+  }
   html += "</div>\n";
   if (result.contains("verdict_rules")) html += "<p>" + Esc(result["verdict_rules"]) + "</p>\n";
+  if (result.contains("quality_rules")) html += "<p>Quality: " + Esc(result["quality_rules"]) + "</p>\n";
   return html;
+}
+
+/// The study's wheel (feasibility: from all captured demands, verified by re-simulation).
+std::string WheelRecommendation(const json& result) {
+  if (!result.contains("wheel_recommendation") || !result["wheel_recommendation"].is_object()) {
+    return "";
+  }
+  const json& w = result["wheel_recommendation"];
+  std::string html = "<h2>Wheel recommendation</h2>\n<p>" + Esc(w.value("definition", json(""))) +
+                     "</p>\n" + NumbersTable(w);
+  return html;
+}
+
+/// A part's quality gate beside its heading.
+std::string QualityBadge(const json& part) {
+  if (!part.contains("quality") || !part["quality"].is_object()) return "";
+  const json& q = part["quality"];
+  const bool ok = q.value("status", std::string("")) == "ok";
+  std::string reasons;
+  for (const json& r : q.value("reasons", json::array())) reasons += (reasons.empty() ? "" : "; ") + Text(r);
+  return "<p class=\"" + std::string(ok ? "good" : "bad") + "\">Quality: " +
+         (ok ? std::string("ok") : "low — " + HtmlEscape(reasons)) + "</p>\n";
 }
 
 std::string RequirementTable(const json& result) {
   if (!result.contains("requirements") || !result["requirements"].is_array()) return "";
   std::string html =
-      "<h2>Requirements</h2>\n<table><tr><th>requirement</th><th>required (worst found)</th>"
+      "<h2>Requirements</h2>\n<table><tr><th>requirement</th><th>required (largest captured demand)</th>"
       "<th>available</th><th>unit</th><th>margin</th><th>status</th><th>set by</th></tr>\n";
   for (const json& r : result["requirements"]) {
     const std::string status = r.value("status", "");
@@ -222,7 +251,9 @@ std::string RequirementTable(const json& result) {
             Esc(r.value("required", json())) + "</td><td class=\"num\">" +
             Esc(r.value("available", json())) + "</td><td>" + Esc(r.value("unit", json(""))) +
             "</td><td class=\"num\">" + Esc(r.value("margin", json())) + "</td><td>" +
-            Esc(status) + "</td><td>" + Esc(r.value("set_by", json(""))) + "</td></tr>\n";
+            Esc(status) + "</td><td>" + Esc(r.value("set_by", json(""))) +
+            (r.contains("summary") ? "<br><small>" + Esc(r["summary"]) + "</small>" : "") +
+            "</td></tr>\n";
   }
   html += "</table>\n";
   if (result.contains("margin_definition")) {
@@ -337,6 +368,7 @@ std::string RenderHtmlReport(const json& report, const std::string& directory) {
   }
   html += VerdictSection(result);
   html += RequirementTable(result);
+  html += WheelRecommendation(result);
 
   // Key numbers: the parts of a composite report one by one, else the result itself.
   if (result.contains("parts") && result["parts"].is_object()) {
@@ -348,7 +380,7 @@ std::string RenderHtmlReport(const json& report, const std::string& directory) {
     for (const std::string& name : order) {
       if (!result["parts"].contains(name)) continue;
       const json& part = result["parts"][name];
-      html += "<h2>Part: " + HtmlEscape(name) + "</h2>\n";
+      html += "<h2>Part: " + HtmlEscape(name) + "</h2>\n" + QualityBadge(part);
       if (part.contains("status") && part["status"] != "ran") {
         html += "<p><b>" + Esc(part["status"]) + "</b>: " + Esc(part.value("message", json(""))) + "</p>\n";
       }

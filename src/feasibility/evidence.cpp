@@ -1,0 +1,148 @@
+#include "feasibility/evidence.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace tumbledock::feasibility {
+namespace {
+
+using nlohmann::json;
+
+std::optional<double> NumberAt(const json& j, const char* key) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return std::nullopt;
+  const double v = j[key].get<double>();
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+bool IsNumericalFailure(const std::string& status) {
+  return status == "riccati_failure" || status == "diverged";
+}
+
+/// The fields every source shares, from run metrics with MODEL.md's names.
+void FillFromMetrics(const json& m, bool box_envelope, EvidenceRecord* r) {
+  r->captured = m.value("captured", false);
+  if (r->captured) r->capture_time = NumberAt(m, "capture_time_s");
+  r->peak_wheel_momentum =
+      NumberAt(m, box_envelope ? "peak_wheel_momentum_per_wheel" : "peak_wheel_momentum");
+  r->peak_wheel_torque = NumberAt(m, "peak_wheel_torque");
+  r->peak_thrust = NumberAt(m, "peak_thrust");
+  r->delta_v = NumberAt(m, "delta_v");
+}
+
+void Finish(EvidenceRecord* r, bool runaway) {
+  r->numerical_failure = IsNumericalFailure(r->status);
+  if (!r->captured) r->not_captured_reason = NotCapturedReason(r->status, runaway);
+}
+
+template <typename Convert>
+std::vector<EvidenceRecord> ReadJournal(const std::string& path, const Convert& convert) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::vector<EvidenceRecord> out;
+  std::string line;
+  long number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    json j;
+    try {
+      j = json::parse(line);
+    } catch (const json::exception& e) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not JSON: " + e.what());
+    }
+    out.push_back(convert(j));
+  }
+  return out;
+}
+
+}  // namespace
+
+json EvidenceRecord::ToJson() const {
+  return json{{"source", source},
+              {"label", label},
+              {"parameters", parameters},
+              {"status", status},
+              {"captured", captured},
+              {"capture_time_s", Optional(capture_time)},
+              {"not_captured_reason", not_captured_reason},
+              {"peak_wheel_momentum_Nms", Optional(peak_wheel_momentum)},
+              {"peak_wheel_torque_Nm", Optional(peak_wheel_torque)},
+              {"peak_thrust_N", Optional(peak_thrust)},
+              {"delta_v_m_s", Optional(delta_v)},
+              {"numerical_failure", numerical_failure},
+              {"riccati_failures", riccati_failures}};
+}
+
+std::string NotCapturedReason(const std::string& status, bool runaway) {
+  if (runaway || status == "stopped_above_wheel_momentum") {
+    return "runaway (stopped above the wheel-momentum cap)";
+  }
+  if (status == "not_captured") return "time limit";
+  if (status == "riccati_failure") return "no stabilising Riccati solution";
+  if (status == "diverged") return "diverged";
+  return status.empty() ? "unknown" : status;
+}
+
+EvidenceRecord FromSimulationResult(const json& result, const std::string& source,
+                                    bool box_envelope) {
+  EvidenceRecord r;
+  r.source = source;
+  r.label = source;
+  r.status = result.value("status", std::string(""));
+  FillFromMetrics(result, box_envelope, &r);
+  if (result.contains("riccati") && result["riccati"].is_object()) {
+    r.riccati_failures = result["riccati"].value("failures", 0L);
+  }
+  Finish(&r, false);
+  return r;
+}
+
+EvidenceRecord FromCampaignRecord(const json& record, const std::string& source,
+                                  bool box_envelope) {
+  EvidenceRecord r;
+  r.source = source;
+  r.label = source + " case " + record.value("index", json(-1)).dump();
+  r.parameters = record.value("parameters", json::object());
+  r.status = record.value("status", std::string(""));
+  const json metrics = record.value("metrics", json::object());
+  FillFromMetrics(metrics, box_envelope, &r);
+  r.riccati_failures = metrics.value("riccati_failures", 0L);
+  Finish(&r, false);
+  return r;
+}
+
+EvidenceRecord FromSearchEvaluation(const json& e, const std::string& source) {
+  EvidenceRecord r;
+  r.source = source;
+  r.label = source + " evaluation " + e.value("index", json(-1)).dump() + " (" +
+            e.value("phase", std::string("?")) + ")";
+  r.parameters = e.value("parameters", json::object());
+  r.status = e.value("status", std::string(""));
+  r.captured = e.value("captured", false);
+  if (r.captured) r.capture_time = NumberAt(e, "capture_time");
+  r.peak_wheel_momentum = NumberAt(e, "peak_demanded_wheel_momentum");
+  r.peak_wheel_torque = NumberAt(e, "peak_wheel_torque");
+  Finish(&r, e.value("runaway", false));
+  // The optimiser marks a non-finite objective as failed even when the status does not say so.
+  r.numerical_failure = r.numerical_failure || e.value("failed", false);
+  return r;
+}
+
+std::vector<EvidenceRecord> ReadCampaignEvidence(const std::string& cases_jsonl,
+                                                 const std::string& source, bool box_envelope) {
+  return ReadJournal(cases_jsonl, [&](const json& j) {
+    return FromCampaignRecord(j, source, box_envelope);
+  });
+}
+
+std::vector<EvidenceRecord> ReadSearchEvidence(const std::string& evaluations_jsonl,
+                                               const std::string& source) {
+  return ReadJournal(evaluations_jsonl,
+                     [&](const json& j) { return FromSearchEvaluation(j, source); });
+}
+
+}  // namespace tumbledock::feasibility

@@ -1,0 +1,63 @@
+#pragma once
+/// The body of evidence of a feasibility study: one record per closed-loop run of its parts, read
+/// back from the parts' own outputs, and the one place the requirement table, the wheel
+/// recommendation and the quality gates take their numbers from.
+///
+/// Sources and what each record knows (every part runs with the actuator limits lifted, so the
+/// peaks are demands: a limited run equals the lifted one until it first touches a limit):
+///   nominal     nominal/report.json result            all quantities
+///   montecarlo  montecarlo/cases.jsonl, one per case  all quantities
+///   worstcase   worstcase/evaluations.jsonl           wheel momentum and torque, capture
+///   sizing      sizing/evaluations.jsonl              (search points carry no thrust or delta-v)
+/// The boundary part's runs are not evidence of the mission's demand: they sit at spins outside
+/// the mission's set (the boundary searches the spin), keep the envelope on and stop at the first
+/// saturation, and their records carry no capture outcome. They are counted, not used.
+///
+/// Units: SI (N·m·s, N·m, N, m/s, s). The wheel momentum is the study envelope's measure:
+/// |h_w| for the ball, max_i |h_w,i| for the box (MODEL.md).
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tumbledock::feasibility {
+
+struct EvidenceRecord {
+  std::string source;              ///< part: nominal, montecarlo, worstcase, sizing
+  std::string label;               ///< "montecarlo case 9", "worstcase evaluation 12"
+  nlohmann::json parameters = nlohmann::json::object();  ///< named values applied ({} nominal)
+  std::string status;              ///< sim::RunStatus name ("ok", "not_captured", ...)
+  bool captured = false;
+  std::optional<double> capture_time;         ///< [s], when captured
+  std::string not_captured_reason;            ///< "" when captured
+  std::optional<double> peak_wheel_momentum;  ///< envelope measure, envelope lifted [N·m·s]
+  std::optional<double> peak_wheel_torque;    ///< max_i |τ_w,i| [N·m]
+  std::optional<double> peak_thrust;          ///< max_i |F_C,i| [N]; unknown for search points
+  std::optional<double> delta_v;              ///< ∫|F|/m dt [m/s]; unknown for search points
+  bool numerical_failure = false;             ///< Riccati failure or divergence
+  long riccati_failures = 0;                  ///< steps without a stabilising solution
+  nlohmann::json ToJson() const;
+};
+
+/// Why a run did not capture, from its status: "time limit" (not_captured), "no stabilising
+/// Riccati solution", "diverged", "runaway (stopped above the wheel-momentum cap)".
+std::string NotCapturedReason(const std::string& status, bool runaway);
+
+/// A simulation report's result (report/simulation_output.h keys).
+EvidenceRecord FromSimulationResult(const nlohmann::json& result, const std::string& source,
+                                    bool box_envelope);
+/// One line of a campaign's cases.jsonl ({index, status, parameters, metrics}).
+EvidenceRecord FromCampaignRecord(const nlohmann::json& record, const std::string& source,
+                                  bool box_envelope);
+/// One line of a search's evaluations.jsonl (search::Evaluation with its PointOutcome detail;
+/// peak_demanded_wheel_momentum is already the envelope measure).
+EvidenceRecord FromSearchEvaluation(const nlohmann::json& evaluation, const std::string& source);
+
+/// Every line of a JSONL journal as records, in file order; throws std::runtime_error naming the
+/// file and line when the file cannot be read or a line is not JSON.
+std::vector<EvidenceRecord> ReadCampaignEvidence(const std::string& cases_jsonl,
+                                                 const std::string& source, bool box_envelope);
+std::vector<EvidenceRecord> ReadSearchEvidence(const std::string& evaluations_jsonl,
+                                               const std::string& source);
+
+}  // namespace tumbledock::feasibility
