@@ -76,28 +76,32 @@ feasibility::PartQuality QualityOf(const std::string& kind, const std::string& n
   const auto [failed, riccati] = NumericalFailures(evidence, name);
   feasibility::CheckNumericalFailures(failed, riccati, &q);
   if (kind == "montecarlo") {
-    const json& f = result["summary"]["feasible_fraction"];
+    const json summary = result.value("summary", json::object());
+    const json f = summary.value("feasible_fraction", json::object());
     feasibility::CheckCampaign(f.value("lower_95", 0.0), f.value("upper_95", 1.0),
-                               result["summary"].value("finished_cases", 0L), &q);
+                               summary.value("finished_cases", 0L), &q);
   } else if (kind == "worstcase" || kind == "sizing") {
     const json random = result.value("random", json());
     std::optional<double> margin_over_random;
     if (random.is_object()) margin_over_random = NumberAt(random, "search_objective_minus_random");
-    feasibility::CheckSearch(result["worst"].value("peak_demanded_wheel_momentum", 0.0),
+    feasibility::CheckSearch(result.value("worst", json::object())
+                                 .value("peak_demanded_wheel_momentum", 0.0),
                              campaign_largest_in_set, margin_over_random,
                              result.value("stop_reason", std::string("")), &q);
   } else if (kind == "boundary") {
     std::optional<double> lo, hi;
-    for (const json& p : result["points"]) {
-      if (!p["omega_crit"].is_number()) continue;
+    for (const json& p : result.value("points", json::array())) {
+      if (!p.contains("omega_crit") || !p["omega_crit"].is_number()) continue;
       const double w = p["omega_crit"].get<double>();
       lo = lo ? std::min(*lo, w) : w;
       hi = hi ? std::max(*hi, w) : w;
     }
     std::optional<double> range;
     if (lo) range = *hi - *lo;
-    feasibility::CheckBoundary(NumberAt(result["fit"], "cv_rms"), range,
-                               NumberAt(result["verification"], "correct_fraction"), &q);
+    feasibility::CheckBoundary(NumberAt(result.value("fit", json::object()), "cv_rms"), range,
+                               NumberAt(result.value("verification", json::object()),
+                                        "correct_fraction"),
+                               &q);
   }
   return q;
 }
@@ -197,7 +201,9 @@ int RunFeasibility(const study::Study& s, const std::string& dir, const RunOptio
       json doc = PartStudyJson(s, part.name, part.kind, part.lift_limits);
       // Search ≥ sampling: the searches start from the campaign's worst points over their set.
       if ((part.kind == "worstcase" || part.kind == "sizing") && !warm_starts.empty()) {
-        doc["search"]["warm_starts"] = warm_starts;
+        json& starts = doc["search"]["warm_starts"];  // the study's own first, if any
+        if (!starts.is_array()) starts = json::array();
+        for (const json& w : warm_starts) starts.push_back(w);
         entry["warm_starts_from_campaign"] = warm_starts.size();
       }
       const study::Study sub = study::LoadStudyFromJson(doc, s.file);

@@ -275,6 +275,8 @@ SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
     if (kind == SearchKind::kDesign) {
       r.AddIssue("/search/warm_starts", "only meaningful for kinds worstcase and sizing");
     } else {
+      // Kept in the resolved study, so a part's report reruns with the same starts.
+      r.resolved()[json::json_pointer("/search/warm_starts")] = starts;
       for (std::size_t k = 0; k < starts.size(); ++k) {
         std::string why;
         std::vector<double> x = CoordinatesOf(spec.uncertain, starts[k], &why);

@@ -108,7 +108,7 @@ TEST(RequirementTable, AWheelRequirementIsADemandOfCasesThatCapture) {
   EXPECT_EQ(t.rows[1].required().value(), 0.19);  // torque: the capturing search point
   EXPECT_EQ(t.rows[1].set_by(), "worstcase evaluation 1 (global)");
   EXPECT_EQ(t.rows[2].required().value(), 15.0);  // thrust: 33 N belongs to a non-capture
-  EXPECT_EQ(t.rows[4].required().value(), 71.0);  // delta-v of montecarlo case 0
+  EXPECT_DOUBLE_EQ(t.rows[4].required().value(), 71.0);  // delta-v of montecarlo case 0
   // Capture time is not met: some case did not capture.
   EXPECT_EQ(t.rows[3].Status(0.1), RequirementStatus::kNotMet);
   EXPECT_EQ(Assess(t.rows, 0.1).verdict, Verdict::kInfeasible);
