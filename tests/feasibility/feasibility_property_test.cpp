@@ -27,12 +27,12 @@ constexpr double kSamePointTolerance = 1e-9;
 constexpr double kProductTolerance = 1e-12;
 
 /// A small random feasibility study: spin, misalignment and R̃ ranges drawn from the seed; short
-/// runs from a close start so some cases capture and others do not.
+/// runs (185 s, about the capture time from there) from a close start so some cases capture and others do not.
 json RandomStudy(unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double spin_lo = 2.0 + 4.0 * u(rng), spin_hi = spin_lo + 2.0 + 6.0 * u(rng);
-  const double mis_hi = 1.0 + 4.0 * u(rng);
+  const double spin_lo = 2.0 + 4.0 * u(rng), spin_hi = spin_lo + 8.0 + 12.0 * u(rng);
+  const double mis_hi = 2.0 + 8.0 * u(rng);
   const double r_lo = 120.0 + 30.0 * u(rng), r_hi = r_lo + 30.0 + 30.0 * u(rng);
   const json spin_range = {{"min", spin_lo}, {"max", spin_hi}};
   const json mis_range = {{"min", 0.0}, {"max", mis_hi}};
@@ -43,9 +43,9 @@ json RandomStudy(unsigned seed) {
       {"name", "feasibility-property-" + std::to_string(seed)},
       {"seed", seed},
       {"debris", {{"inertia_kg_m2", {1.1, 1.1, 1.1}}, {"spin_deg_s", {0, 0, 0.5 * (spin_lo + spin_hi)}}}},
-      {"initial", {{"position_m", {4.0, 2.0, 6.0}}, {"velocity_m_s", {0.0, 0.0, 0.0}}}},
+      {"initial", {{"position_m", {2.0, 1.0, 3.0}}, {"velocity_m_s", {0.0, 0.0, 0.0}}}},
       {"actuators", {{"wheel_momentum_max_Nms", 1.0}, {"wheel_torque_max_Nm", 1.0}, {"thrust_max_N", 50}}},
-      {"simulation", {{"duration_s", 150}, {"output_step_s", 5}}},
+      {"simulation", {{"duration_s", 185}, {"output_step_s", 5}}},
       {"campaign",
        {{"cases", 5},
         {"sampling", "lhs"},
@@ -65,7 +65,7 @@ json RandomStudy(unsigned seed) {
           {"random_comparison", false}}},
         {"sizing", {{"margin", 1.3}}}}},
       {"feasibility",
-       {{"requirements", {{"capture_time_max_s", 150}, {"margin_required", 0.1}}},
+       {{"requirements", {{"capture_time_max_s", 185}, {"margin_required", 0.1}}},
         {"parts", {{"boundary", false}}}}}};
 }
 
@@ -79,15 +79,15 @@ std::vector<json> ReadLines(const std::string& path) {
   return lines;
 }
 
-struct Run {
+struct PartRun {
   std::string label;
   bool captured = false;
   double peak = 0.0;  ///< wheel momentum demand (ball envelope) [N·m·s]
 };
 
 /// Every run of the parts, from their own files.
-std::vector<Run> RunsOf(const std::string& dir) {
-  std::vector<Run> runs;
+std::vector<PartRun> RunsOf(const std::string& dir) {
+  std::vector<PartRun> runs;
   const json nominal = json::parse(ReadText(dir + "/nominal/report.json"))["result"];
   runs.push_back({"nominal", nominal["captured"].get<bool>(), nominal["peak_wheel_momentum"].get<double>()});
   for (const json& c : ReadLines(dir + "/montecarlo/cases.jsonl")) {
@@ -114,10 +114,10 @@ TEST_P(FeasibilityProperties, OneBodyOfEvidence) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string out = dir + "/out";
   const json result = json::parse(ReadText(out + "/report.json"))["result"];
-  const std::vector<Run> runs = RunsOf(out);
+  const std::vector<PartRun> runs = RunsOf(out);
   std::set<std::string> captured, not_captured;
   double largest_captured = -1.0;
-  for (const Run& r : runs) {
+  for (const PartRun& r : runs) {
     (r.captured ? captured : not_captured).insert(r.label);
     if (r.captured) largest_captured = std::max(largest_captured, r.peak);
   }
@@ -139,8 +139,10 @@ TEST_P(FeasibilityProperties, OneBodyOfEvidence) {
     EXPECT_TRUE(wheel["recommended_wheel_momentum_Nms"].is_null());
   } else {
     const double recommended = wheel["recommended_wheel_momentum_Nms"].get<double>();
-    for (const Run& r : runs) {
-      if (r.captured) EXPECT_GE(recommended, r.peak) << r.label;
+    for (const PartRun& r : runs) {
+      if (r.captured) {
+        EXPECT_GE(recommended, r.peak) << r.label;
+      }
     }
     EXPECT_NEAR(recommended, 1.3 * largest_captured, kProductTolerance * recommended);
     EXPECT_TRUE(captured.count(wheel["set_by"].get<std::string>()) == 1) << wheel["set_by"];
@@ -149,7 +151,7 @@ TEST_P(FeasibilityProperties, OneBodyOfEvidence) {
 
   // The worst case found reaches the campaign's largest demand over the same set.
   double campaign_largest = 0.0;
-  for (const Run& r : runs) {
+  for (const PartRun& r : runs) {
     if (r.label.rfind("montecarlo", 0) == 0) campaign_largest = std::max(campaign_largest, r.peak);
   }
   const json worst = json::parse(ReadText(out + "/worstcase/report.json"))["result"]["worst"];
