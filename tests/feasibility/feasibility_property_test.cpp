@@ -159,6 +159,15 @@ TEST_P(FeasibilityProperties, OneBodyOfEvidence) {
             campaign_largest * (1.0 - kSamePointTolerance));
   EXPECT_EQ(result["parts"]["worstcase"]["quality"]["status"], "ok")
       << result["parts"]["worstcase"]["quality"].dump();
+
+  // report.html shows the confidence beside the verdict and each part's quality.
+  const std::string html = ReadText(out + "/report.html");
+  const bool low = result["confidence"] == "low";
+  EXPECT_EQ(html.find("(low confidence)") != std::string::npos, low) << result["confidence"];
+  for (auto it = result["parts"].begin(); it != result["parts"].end(); ++it) {
+    if (it.value()["status"] != "ran") continue;
+    EXPECT_NE(html.find("Part: " + it.key() + "</h2>\n<p class=\""), std::string::npos) << it.key();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, FeasibilityProperties, ::testing::Values(1u, 2u, 3u));
