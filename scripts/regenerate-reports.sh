@@ -9,5 +9,7 @@ for study in uncontrolled-drift paper-nominal paper-cylinder-nominal \
              worstcase-spherical worstcase-cylinder design-r sizing-paper-debris \
              paper-acceptable-area boundary-cylinder; do
   # Relative paths: a report records its study file, which must not name this machine's clone.
+  start=$SECONDS
   (cd "$root" && build/tumbledock run "studies/$study.json" --out "reports/$study" --quiet)
+  echo "regenerate-reports: $study in $((SECONDS - start)) s" >&2
 done

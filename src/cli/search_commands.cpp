@@ -164,10 +164,19 @@ int RunWorstCase(const study::Study& s, const std::string& dir, const RunOptions
   const search::WorstCaseResult w =
       search::FindWorstCase(s.simulation, s.search.uncertain, SettingsOf(s), s.seed,
                             provenance.threads, journal.Observer());
-  journal.Finalise(HistoryLines(w.search));
   if (!options.quiet) std::cerr << s.name << ": independent check of the worst case ...\n";
   const search::WorstCaseCheck check = search::CheckWorstCase(
       s.simulation, s.search.uncertain, SettingsOf(s), w, s.seed, provenance.threads);
+  // The journal holds every evaluation of the run, the check's too (phase "check_…"), so that
+  // whoever reads the evidence (feasibility) sees all of it.
+  std::vector<json> lines = HistoryLines(w.search);
+  for (const search::Evaluation& e : check.search.search.history) {
+    json j = e.ToJson();
+    j["phase"] = std::string("check_") + search::ToString(e.phase);
+    j["index"] = static_cast<long>(lines.size());
+    lines.push_back(j);
+  }
+  journal.Finalise(lines);
   // A larger point found by the check is the better lower bound of the worst case: reported.
   const search::WorstCaseResult& reported = check.counterexample ? check.search : w;
   std::string warning;
