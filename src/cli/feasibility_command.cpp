@@ -102,6 +102,9 @@ feasibility::PartQuality QualityOf(const std::string& kind, const std::string& n
                                NumberAt(result.value("verification", json::object()),
                                         "correct_fraction"),
                                &q);
+    const json check = result.value("independent_check", json::object());
+    feasibility::CheckBoundaryPoints(check.value("points_checked", 0L),
+                                     check.value("points_unresolved", 0L), &q);
   }
   return q;
 }

@@ -60,6 +60,9 @@ json BoundarySummary(const json& r) {
            {"physical_bound_deg_s", b["physical_bound_deg_s"]},
            {"fit_status", r["fit"].value("status", std::string(""))},
            {"verification_correct_fraction", r["verification"].value("correct_fraction", json())},
+           {"points_checked", r.value("independent_check", json::object()).value("points_checked", json())},
+           {"points_corrected", r.value("independent_check", json::object()).value("points_corrected", json())},
+           {"points_unresolved", r.value("independent_check", json::object()).value("points_unresolved", json())},
            {"simulations", r.value("simulations", json())}};
   json crit = json::array();
   for (const json& p : r["points"]) {

@@ -37,6 +37,16 @@ void CheckNumericalFailures(long failed_runs, long riccati_failures, PartQuality
   }
 }
 
+void CheckBoundaryPoints(long checked, long unresolved, PartQuality* q) {
+  if (checked == 0) {
+    q->Low("no boundary point was checked independently");
+  } else if (unresolved > 0) {
+    q->Low(std::to_string(unresolved) + " of " + std::to_string(checked) +
+           " boundary points still have a counterexample after their corrections: their critical "
+           "spin is an upper bound only");
+  }
+}
+
 void CheckBoundary(std::optional<double> cv_rms, std::optional<double> omega_crit_range,
                    std::optional<double> correct_fraction, PartQuality* q) {
   if (!cv_rms || !omega_crit_range) {
@@ -95,8 +105,9 @@ std::string QualityRules() {
   o << "A part's quality is low when: any run fails numerically (allowed "
     << kMaxNumericalFailures << "); boundary: fit cv_rms above "
     << Num(100.0 * kBoundaryMaxRelativeCvRms)
-    << " % of the critical-spin range, or independent verification correct fraction below "
-    << Num(kBoundaryMinCorrectFraction) << "; montecarlo: 95 % Clopper-Pearson interval of the "
+    << " % of the critical-spin range, independent verification correct fraction below "
+    << Num(kBoundaryMinCorrectFraction)
+    << ", or a boundary point still contradicted by a counterexample; montecarlo: 95 % Clopper-Pearson interval of the "
     << "feasible fraction wider than " << Num(kCampaignMaxIntervalWidth)
     << "; worstcase/sizing: worst case below the campaign's largest demand over the same set or "
        "below its random sample, or a stop reason that is a failure. Any low part makes the "

@@ -8,6 +8,7 @@
 ///   boundary     fit cv_rms / (ω_crit,max − ω_crit,min of the points with a root)
 ///                  ≤ kBoundaryMaxRelativeCvRms
 ///                result.verification.correct_fraction ≥ kBoundaryMinCorrectFraction
+///                every point checked independently, none unresolved (a counterexample left)
 ///   montecarlo   width of the 95 % Clopper–Pearson interval of the feasible fraction
 ///                  ≤ kCampaignMaxIntervalWidth
 ///   worstcase,   worst demand found − largest demand of the campaign over the same set
@@ -53,6 +54,10 @@ void CheckNumericalFailures(long failed_runs, long riccati_failures, PartQuality
 /// [deg/s], the independent verification's correct fraction (none: not verified).
 void CheckBoundary(std::optional<double> cv_rms, std::optional<double> omega_crit_range,
                    std::optional<double> correct_fraction, PartQuality* q);
+
+/// The boundary's points: checked independently, and of them still contradicted by a
+/// counterexample after their corrections (boundary/boundary_study.h); any such point is low.
+void CheckBoundaryPoints(long checked, long unresolved, PartQuality* q);
 
 /// The campaign: the 95 % interval [lower, upper] of its feasible fraction.
 void CheckCampaign(double lower, double upper, long cases, PartQuality* q);
