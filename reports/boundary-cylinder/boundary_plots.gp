@@ -4,7 +4,7 @@ set grid
 set key outside right top
 
 set output 'boundary_inertia_ratio.png'
-set title "boundary-cylinder: critical spin against inertia_ratio" noenhanced
+set title 'boundary-cylinder: critical spin against inertia_ratio' noenhanced
 set xlabel 'inertia_ratio' noenhanced
 set ylabel 'omega_{crit} [deg/s]'
 unset arrow
@@ -12,12 +12,12 @@ unset object
 set arrow from graph 0, first 26.04353614 to graph 1, first 26.04353614 nohead dt 2 lw 2 lc rgb 'red'
 plot 'boundary_points.dat' using 1:3 with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points (root search)', \
   'slice_inertia_ratio.dat' using 1:2 with lines lw 2 title 'fit, misalignment_mm = 0' noenhanced, \
-  'slice_inertia_ratio.dat' using 1:3 with lines lw 2 title 'fit, misalignment_mm = 2.25' noenhanced, \
-  'slice_inertia_ratio.dat' using 1:4 with lines lw 2 title 'fit, misalignment_mm = 4.5' noenhanced, \
+  'slice_inertia_ratio.dat' using 1:3 with lines lw 2 title 'fit, misalignment_mm = 1.5' noenhanced, \
+  'slice_inertia_ratio.dat' using 1:4 with lines lw 2 title 'fit, misalignment_mm = 3' noenhanced, \
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = 26.04 deg/s'
 
 set output 'acceptable_inertia_ratio.png'
-set title "boundary-cylinder: acceptable area (worst case does not saturate), cf. paper Fig. 9" noenhanced
+set title 'boundary-cylinder: acceptable area (worst case does not saturate), cf. paper Fig. 9' noenhanced
 set xlabel 'debris spin |w_{DI}| [deg/s]'
 set ylabel 'inertia_ratio' noenhanced
 unset arrow
@@ -26,14 +26,14 @@ set yrange [0.5:3]
 set xrange [0:*]
 plot 'acceptable_inertia_ratio.dat' using 1:2 with filledcurves closed fs transparent solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)', \
   'slice_inertia_ratio.dat' using 2:1 with lines lw 2 title 'fit, misalignment_mm = 0' noenhanced, \
-  'slice_inertia_ratio.dat' using 3:1 with lines lw 2 title 'fit, misalignment_mm = 2.25' noenhanced, \
-  'slice_inertia_ratio.dat' using 4:1 with lines lw 2 title 'fit, misalignment_mm = 4.5' noenhanced, \
+  'slice_inertia_ratio.dat' using 3:1 with lines lw 2 title 'fit, misalignment_mm = 1.5' noenhanced, \
+  'slice_inertia_ratio.dat' using 4:1 with lines lw 2 title 'fit, misalignment_mm = 3' noenhanced, \
   'boundary_points.dat' using 3:1 with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points', \
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'physical bound H_{max}/λ_{max}(I_C)'
 set autoscale
 
 set output 'boundary_misalignment_mm.png'
-set title "boundary-cylinder: critical spin against misalignment_mm" noenhanced
+set title 'boundary-cylinder: critical spin against misalignment_mm' noenhanced
 set xlabel 'misalignment_mm' noenhanced
 set ylabel 'omega_{crit} [deg/s]'
 unset arrow
@@ -46,12 +46,12 @@ plot 'boundary_points.dat' using 2:3 with points pt 7 ps 1.3 lc rgb 'black' titl
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = 26.04 deg/s'
 
 set output 'acceptable_misalignment_mm.png'
-set title "boundary-cylinder: acceptable area (worst case does not saturate), cf. paper Fig. 9" noenhanced
+set title 'boundary-cylinder: acceptable area (worst case does not saturate), cf. paper Fig. 9' noenhanced
 set xlabel 'debris spin |w_{DI}| [deg/s]'
 set ylabel 'misalignment_mm' noenhanced
 unset arrow
 set arrow from first 26.04353614, graph 0 to first 26.04353614, graph 1 nohead dt 2 lw 2 lc rgb 'red'
-set yrange [0:4.5]
+set yrange [0:3]
 set xrange [0:*]
 plot 'acceptable_misalignment_mm.dat' using 1:2 with filledcurves closed fs transparent solid 0.25 lc rgb 'forest-green' title 'acceptable (all slices)', \
   'slice_misalignment_mm.dat' using 2:1 with lines lw 2 title 'fit, inertia_ratio = 0.5' noenhanced, \
@@ -62,7 +62,7 @@ plot 'acceptable_misalignment_mm.dat' using 1:2 with filledcurves closed fs tran
 set autoscale
 
 set output 'boundary_surface.png'
-set title "boundary-cylinder: fitted omega_{crit} [deg/s] (contours), boundary points" noenhanced
+set title 'boundary-cylinder: fitted omega_{crit} [deg/s] (contours), boundary points' noenhanced
 set xlabel 'inertia_ratio' noenhanced
 set ylabel 'misalignment_mm' noenhanced
 unset arrow

@@ -4,7 +4,7 @@ set grid
 set key outside right top
 
 set output 'boundary_R_wheel.png'
-set title "paper-acceptable-area: critical spin against R_wheel" noenhanced
+set title 'paper-acceptable-area: critical spin against R_wheel' noenhanced
 set xlabel 'R_wheel' noenhanced
 set ylabel 'omega_{crit} [deg/s]'
 unset arrow
@@ -17,7 +17,7 @@ plot 'boundary_points.dat' using 1:3 with points pt 7 ps 1.3 lc rgb 'black' titl
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = 26.04 deg/s'
 
 set output 'acceptable_R_wheel.png'
-set title "paper-acceptable-area: acceptable area (worst case does not saturate), cf. paper Fig. 9" noenhanced
+set title 'paper-acceptable-area: acceptable area (worst case does not saturate), cf. paper Fig. 9' noenhanced
 set xlabel 'debris spin |w_{DI}| [deg/s]'
 set ylabel 'R_wheel' noenhanced
 unset arrow
@@ -35,7 +35,7 @@ plot 'acceptable_R_wheel.dat' using 1:2 with filledcurves closed fs transparent 
 set autoscale
 
 set output 'boundary_misalignment_mm.png'
-set title "paper-acceptable-area: critical spin against misalignment_mm" noenhanced
+set title 'paper-acceptable-area: critical spin against misalignment_mm' noenhanced
 set xlabel 'misalignment_mm' noenhanced
 set ylabel 'omega_{crit} [deg/s]'
 unset arrow
@@ -48,7 +48,7 @@ plot 'boundary_points.dat' using 2:3 with points pt 7 ps 1.3 lc rgb 'black' titl
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = 26.04 deg/s'
 
 set output 'acceptable_misalignment_mm.png'
-set title "paper-acceptable-area: acceptable area (worst case does not saturate), cf. paper Fig. 9" noenhanced
+set title 'paper-acceptable-area: acceptable area (worst case does not saturate), cf. paper Fig. 9' noenhanced
 set xlabel 'debris spin |w_{DI}| [deg/s]'
 set ylabel 'misalignment_mm' noenhanced
 unset arrow
@@ -66,7 +66,7 @@ plot 'acceptable_misalignment_mm.dat' using 1:2 with filledcurves closed fs tran
 set autoscale
 
 set output 'boundary_surface.png'
-set title "paper-acceptable-area: fitted omega_{crit} [deg/s] (contours), boundary points" noenhanced
+set title 'paper-acceptable-area: fitted omega_{crit} [deg/s] (contours), boundary points' noenhanced
 set xlabel 'R_wheel' noenhanced
 set ylabel 'misalignment_mm' noenhanced
 unset arrow

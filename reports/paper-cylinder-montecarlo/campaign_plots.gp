@@ -4,7 +4,7 @@ set grid
 set key outside right top
 
 set output 'peak_wheel_momentum_cases.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum per case (cf. paper Figs. 10, 11, 15, 16)" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum per case (cf. paper Figs. 10, 11, 15, 16)' noenhanced
 set xlabel 'case'
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 1:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -12,7 +12,7 @@ plot 'campaign_cases.dat' using 1:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 1:4 with steps lw 2 dt 2 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_R_wheel.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs R_wheel" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs R_wheel' noenhanced
 set xlabel 'R_wheel' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 5:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -20,7 +20,7 @@ plot 'campaign_cases.dat' using 5:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 5:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_debris_spin_deg_s.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_deg_s" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_deg_s' noenhanced
 set xlabel 'debris_spin_deg_s' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 6:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -28,7 +28,7 @@ plot 'campaign_cases.dat' using 6:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 6:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_debris_spin_direction_0.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_direction[0]" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_direction[0]' noenhanced
 set xlabel 'debris_spin_direction[0]' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 7:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -36,7 +36,7 @@ plot 'campaign_cases.dat' using 7:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 7:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_debris_spin_direction_1.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_direction[1]" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_direction[1]' noenhanced
 set xlabel 'debris_spin_direction[1]' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 8:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -44,7 +44,7 @@ plot 'campaign_cases.dat' using 8:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 8:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_debris_spin_direction_2.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_direction[2]" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs debris_spin_direction[2]' noenhanced
 set xlabel 'debris_spin_direction[2]' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 9:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -52,7 +52,7 @@ plot 'campaign_cases.dat' using 9:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 9:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_inertia_ratio.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs inertia_ratio" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs inertia_ratio' noenhanced
 set xlabel 'inertia_ratio' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 10:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -60,7 +60,7 @@ plot 'campaign_cases.dat' using 10:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 
      'campaign_cases.dat' using 10:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_misalignment_direction_0.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs misalignment_direction[0]" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs misalignment_direction[0]' noenhanced
 set xlabel 'misalignment_direction[0]' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 11:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -68,7 +68,7 @@ plot 'campaign_cases.dat' using 11:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 
      'campaign_cases.dat' using 11:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_misalignment_direction_1.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs misalignment_direction[1]" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs misalignment_direction[1]' noenhanced
 set xlabel 'misalignment_direction[1]' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 12:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -76,7 +76,7 @@ plot 'campaign_cases.dat' using 12:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 
      'campaign_cases.dat' using 12:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_misalignment_direction_2.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs misalignment_direction[2]" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs misalignment_direction[2]' noenhanced
 set xlabel 'misalignment_direction[2]' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 13:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -84,7 +84,7 @@ plot 'campaign_cases.dat' using 13:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 
      'campaign_cases.dat' using 13:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_misalignment_mm.png'
-set title "paper-cylinder-montecarlo: peak wheel momentum vs misalignment_mm" noenhanced
+set title 'paper-cylinder-montecarlo: peak wheel momentum vs misalignment_mm' noenhanced
 set xlabel 'misalignment_mm' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 14:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -92,7 +92,7 @@ plot 'campaign_cases.dat' using 14:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 
      'campaign_cases.dat' using 14:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'feasible_plane.png'
-set title "paper-cylinder-montecarlo: feasible and infeasible cases" noenhanced
+set title 'paper-cylinder-montecarlo: feasible and infeasible cases' noenhanced
 set xlabel 'R_wheel' noenhanced
 set ylabel 'debris_spin_deg_s' noenhanced
 plot 'campaign_cases.dat' using 5:($2 == 1 ? $6 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible', \

@@ -4,7 +4,7 @@ set grid
 set key outside right top
 
 set output 'peak_wheel_momentum_cases.png'
-set title "paper-inertia-ratio-sweep: peak wheel momentum per case (cf. paper Figs. 10, 11, 15, 16)" noenhanced
+set title 'paper-inertia-ratio-sweep: peak wheel momentum per case (cf. paper Figs. 10, 11, 15, 16)' noenhanced
 set xlabel 'case'
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 1:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -12,7 +12,7 @@ plot 'campaign_cases.dat' using 1:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 1:4 with steps lw 2 dt 2 lc rgb 'black' title 'H_{max}'
 
 set output 'peak_vs_inertia_ratio.png'
-set title "paper-inertia-ratio-sweep: peak wheel momentum vs inertia_ratio" noenhanced
+set title 'paper-inertia-ratio-sweep: peak wheel momentum vs inertia_ratio' noenhanced
 set xlabel 'inertia_ratio' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 5:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb '#1a9641' title 'feasible (captured, not saturated)', \
@@ -20,7 +20,7 @@ plot 'campaign_cases.dat' using 5:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 l
      'campaign_cases.dat' using 5:4 with points pt 1 ps 0.5 lc rgb 'black' title 'H_{max}'
 
 set output 'sweep.png'
-set title "paper-inertia-ratio-sweep: peak wheel momentum along the sweep (cf. paper Fig. 17)" noenhanced
+set title 'paper-inertia-ratio-sweep: peak wheel momentum along the sweep (cf. paper Fig. 17)' noenhanced
 set xlabel 'inertia_ratio' noenhanced
 set ylabel 'peak |h_w| [N m s]'
 plot 'campaign_cases.dat' using 5:3 with linespoints lw 2 pt 7 lc rgb '#2b83ba' title 'peak |h_w|', \

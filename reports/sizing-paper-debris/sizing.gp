@@ -2,7 +2,7 @@ set terminal pngcairo size 1000,600 enhanced font 'DejaVu Sans,11'
 set grid
 set key top left
 set output 'sizing.png'
-set title "sizing-paper-debris: required wheel momentum against the largest debris spin" noenhanced
+set title 'sizing-paper-debris: required wheel momentum against the largest debris spin' noenhanced
 set xlabel 'largest debris spin [deg/s]'
 set ylabel 'H_{max} [N m s]'
 plot 'sizing_table.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#d7191c' title 'required (worst case)', \

@@ -4,7 +4,7 @@ set grid
 set key outside right top
 
 set output 'boundary_misalignment_mm.png'
-set title "feasibility-paper-debris-boundary: critical spin against misalignment_mm" noenhanced
+set title 'feasibility-paper-debris-boundary: critical spin against misalignment_mm' noenhanced
 set xlabel 'misalignment_mm' noenhanced
 set ylabel 'omega_{crit} [deg/s]'
 unset arrow
@@ -15,7 +15,7 @@ plot 'boundary_points.dat' using 1:2 with points pt 7 ps 1.3 lc rgb 'black' titl
   NaN with lines dt 2 lw 2 lc rgb 'red' title 'H_{max}/λ_{max}(I_C) = 26.04 deg/s'
 
 set output 'acceptable_misalignment_mm.png'
-set title "feasibility-paper-debris-boundary: acceptable area (worst case does not saturate), cf. paper Fig. 9" noenhanced
+set title 'feasibility-paper-debris-boundary: acceptable area (worst case does not saturate), cf. paper Fig. 9' noenhanced
 set xlabel 'debris spin |w_{DI}| [deg/s]'
 set ylabel 'misalignment_mm' noenhanced
 unset arrow

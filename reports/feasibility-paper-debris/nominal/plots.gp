@@ -6,7 +6,7 @@ set key outside right top
 set xlabel 't [s]'
 
 set output 'quaternion.png'
-set title "feasibility-paper-debris-nominal: Relative attitude q_CD (vector part) (cf. paper Fig. 3)" noenhanced
+set title 'feasibility-paper-debris-nominal: Relative attitude q_CD (vector part) (cf. paper Fig. 3)' noenhanced
 set ylabel 'q_{CD} [-]'
 unset arrow
 unset label
@@ -15,7 +15,7 @@ plot 'trajectory.csv' using (column("t")):(column("q_CD_1")) with lines lw 2 tit
      'trajectory.csv' using (column("t")):(column("q_CD_3")) with lines lw 2 title 'q_3'
 
 set output 'relative_rate.png'
-set title "feasibility-paper-debris-nominal: Relative angular velocity w_CD in D (cf. paper Fig. 4)" noenhanced
+set title 'feasibility-paper-debris-nominal: Relative angular velocity w_CD in D (cf. paper Fig. 4)' noenhanced
 set ylabel 'w_{CD} [deg/s]'
 unset arrow
 unset label
@@ -24,7 +24,7 @@ plot 'trajectory.csv' using (column("t")):(column("w_CD_D_x")*180/pi) with lines
      'trajectory.csv' using (column("t")):(column("w_CD_D_z")*180/pi) with lines lw 2 title 'w_z'
 
 set output 'wheel_momentum.png'
-set title "feasibility-paper-debris-nominal: Reaction-wheel momentum h_w in C (cf. paper Fig. 5)" noenhanced
+set title 'feasibility-paper-debris-nominal: Reaction-wheel momentum h_w in C (cf. paper Fig. 5)' noenhanced
 set ylabel 'h_w [N m s]'
 unset arrow
 unset label
@@ -34,7 +34,7 @@ plot 'trajectory.csv' using (column("t")):(column("h_w_C_x")) with lines lw 2 ti
      'trajectory.csv' using (column("t")):(sqrt(column("h_w_C_x")**2+column("h_w_C_y")**2+column("h_w_C_z")**2)) with lines lw 2 title '|h_w|'
 
 set output 'wheel_torque.png'
-set title "feasibility-paper-debris-nominal: Wheel torque command tau_w in C" noenhanced
+set title 'feasibility-paper-debris-nominal: Wheel torque command tau_w in C' noenhanced
 set ylabel 'tau_w [N m]'
 unset arrow
 unset label
@@ -43,7 +43,7 @@ plot 'trajectory.csv' using (column("t")):(column("tau_w_C_x")) with lines lw 2 
      'trajectory.csv' using (column("t")):(column("tau_w_C_z")) with lines lw 2 title 'tau_z'
 
 set output 'thrust.png'
-set title "feasibility-paper-debris-nominal: Thrust F in C (cf. paper Fig. 6)" noenhanced
+set title 'feasibility-paper-debris-nominal: Thrust F in C (cf. paper Fig. 6)' noenhanced
 set ylabel 'F [N]'
 unset arrow
 unset label
@@ -52,7 +52,7 @@ plot 'trajectory.csv' using (column("t")):(column("F_C_x")) with lines lw 2 titl
      'trajectory.csv' using (column("t")):(column("F_C_z")) with lines lw 2 title 'F_z'
 
 set output 'docking_position.png'
-set title "feasibility-paper-debris-nominal: Docking-point offset r_pts in O (cf. paper Fig. 7)" noenhanced
+set title 'feasibility-paper-debris-nominal: Docking-point offset r_pts in O (cf. paper Fig. 7)' noenhanced
 set ylabel 'r_{pts} [m]'
 unset arrow
 unset label
@@ -61,7 +61,7 @@ plot 'trajectory.csv' using (column("t")):(column("r_pts_O_x")) with lines lw 2 
      'trajectory.csv' using (column("t")):(column("r_pts_O_z")) with lines lw 2 title 'r_z'
 
 set output 'docking_velocity.png'
-set title "feasibility-paper-debris-nominal: Docking-point relative velocity v_pts in O (cf. paper Fig. 8)" noenhanced
+set title 'feasibility-paper-debris-nominal: Docking-point relative velocity v_pts in O (cf. paper Fig. 8)' noenhanced
 set ylabel 'v_{pts} [m/s]'
 unset arrow
 unset label
@@ -70,7 +70,7 @@ plot 'trajectory.csv' using (column("t")):(column("v_pts_O_x")) with lines lw 2 
      'trajectory.csv' using (column("t")):(column("v_pts_O_z")) with lines lw 2 title 'v_z'
 
 set output 'trajectory_3d.png'
-set title "feasibility-paper-debris-nominal: chaser relative to debris in O (cf. paper Fig. 2)" noenhanced
+set title 'feasibility-paper-debris-nominal: chaser relative to debris in O (cf. paper Fig. 2)' noenhanced
 set xlabel 'x_O [m]'
 set ylabel 'y_O [m]'
 set zlabel 'z_O [m]' rotate parallel
