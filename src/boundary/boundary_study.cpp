@@ -81,10 +81,8 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
   // independent.
   std::vector<std::vector<std::vector<double>>> neighbour_worst(static_cast<std::size_t>(n));
   for (long i = 0; i < n; ++i) {
-    for (const long k : Neighbours(b, run.points, run.points[static_cast<std::size_t>(i)].coordinates, i)) {
-      const std::vector<double> x = WorstPointNearRoot(run.points[static_cast<std::size_t>(k)]);
-      if (!x.empty()) neighbour_worst[static_cast<std::size_t>(i)].push_back(x);
-    }
+    neighbour_worst[static_cast<std::size_t>(i)] =
+        NeighbourWorstPoints(b, run.points, run.points[static_cast<std::size_t>(i)].coordinates, i);
   }
   std::vector<long> before(static_cast<std::size_t>(n));
   for (long i = 0; i < n; ++i) before[static_cast<std::size_t>(i)] = run.points[static_cast<std::size_t>(i)].simulations;
@@ -224,13 +222,8 @@ BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& optio
             c.error = "the fitted surface is undefined or not positive here";
             return;
           }
-          std::vector<std::vector<double>> warm;
-          for (const long i : Neighbours(b, run.points, c.coordinates)) {
-            const std::vector<double> x = WorstPointNearRoot(run.points[static_cast<std::size_t>(i)]);
-            if (!x.empty()) warm.push_back(x);
-          }
           c.outcome = IndependentWorstCaseAtSpin(
-              s, c.coordinates, c.spin_deg_s, warm,
+              s, c.coordinates, c.spin_deg_s, NeighbourWorstPoints(b, run.points, c.coordinates),
               StreamSeed(s.seed, kSurfaceCheckStream, static_cast<std::uint64_t>(k)));
           c.correct = c.outcome.saturated == c.expected_saturated;
         });

@@ -182,4 +182,15 @@ std::vector<long> Neighbours(const study::BoundarySpec& b, const std::vector<Bou
   return out;
 }
 
+std::vector<std::vector<double>> NeighbourWorstPoints(const study::BoundarySpec& b,
+                                                      const std::vector<BoundaryPoint>& points,
+                                                      const std::vector<double>& z, long exclude) {
+  std::vector<std::vector<double>> out;
+  for (const long k : Neighbours(b, points, z, exclude)) {
+    std::vector<double> x = WorstPointNearRoot(points[static_cast<std::size_t>(k)]);
+    if (!x.empty()) out.push_back(std::move(x));
+  }
+  return out;
+}
+
 }  // namespace tumbledock::boundary

@@ -35,6 +35,13 @@ std::vector<double> WorstPointNearRoot(const BoundaryPoint& p);
 std::vector<long> Neighbours(const study::BoundarySpec& b, const std::vector<BoundaryPoint>& points,
                              const std::vector<double>& z, long exclude = -1);
 
+/// WorstPointNearRoot of each of the Neighbours of z (those with an evaluation), nearest first:
+/// the warm starts a check at z takes from the points around it.
+std::vector<std::vector<double>> NeighbourWorstPoints(const study::BoundarySpec& b,
+                                                      const std::vector<BoundaryPoint>& points,
+                                                      const std::vector<double>& z,
+                                                      long exclude = -1);
+
 /// A 64-bit seed for stream (a, b) of the study seed (SplitMix64 finaliser): distinct streams
 /// give unrelated Sobol shifts.
 std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b);

@@ -55,14 +55,15 @@ json SizingSummary(const json& r) {
 
 json BoundarySummary(const json& r) {
   const json& b = r["boundary"];
+  const json check = r.value("independent_check", json::object());
   json out{{"points_with_root", b["points_with_root"]},
            {"censored_points", b["censored_points"]},
            {"physical_bound_deg_s", b["physical_bound_deg_s"]},
            {"fit_status", r["fit"].value("status", std::string(""))},
            {"verification_correct_fraction", r["verification"].value("correct_fraction", json())},
-           {"points_checked", r.value("independent_check", json::object()).value("points_checked", json())},
-           {"points_corrected", r.value("independent_check", json::object()).value("points_corrected", json())},
-           {"points_unresolved", r.value("independent_check", json::object()).value("points_unresolved", json())},
+           {"points_checked", check.value("points_checked", json())},
+           {"points_corrected", check.value("points_corrected", json())},
+           {"points_unresolved", check.value("points_unresolved", json())},
            {"simulations", r.value("simulations", json())}};
   json crit = json::array();
   for (const json& p : r["points"]) {
