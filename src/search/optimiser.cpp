@@ -70,13 +70,22 @@ struct Run {
   std::exception_ptr error;
   bool stop_requested = false;
   std::string stop_message;
+  /// The derived polish: each point NLopt asks for is mapped by this projection first (the
+  /// history records the point evaluated).
+  const OptimiseOptions::Projection* projection = nullptr;
 };
 
-Evaluation EvaluateAt(Run& run, const std::vector<double>& x) {
+Evaluation EvaluateAt(Run& run, const std::vector<double>& x_asked) {
   Evaluation e;
   e.index = static_cast<long>(run.evaluations.size());
   e.phase = run.phase;
   e.start = run.start;
+  std::vector<double> x = x_asked;
+  if (run.projection != nullptr) {
+    if (std::optional<std::vector<double>> y = (*run.projection)(x_asked); y && y->size() == x.size()) {
+      x = std::move(*y);
+    }
+  }
   e.x = x;
   ObjectiveValue v = (*run.objective)(x);
   e.failed = v.failed;
@@ -162,6 +171,7 @@ const char* ToString(Phase phase) {
     case Phase::kWarmStart: return "warm_start";
     case Phase::kScreening: return "screening";
     case Phase::kGlobal: return "global";
+    case Phase::kDerived: return "derived";
     case Phase::kLocal: return "local";
     case Phase::kRandom: return "random";
   }
@@ -171,7 +181,7 @@ const char* ToString(Phase phase) {
 nlohmann::json Evaluation::ToJson() const {
   nlohmann::json j{{"index", index}, {"phase", ToString(phase)}, {"x", x},
                    {"value", value}, {"failed", failed}};
-  if (phase == Phase::kLocal) j["start"] = start;
+  if (phase == Phase::kLocal || phase == Phase::kDerived) j["start"] = start;
   if (detail.is_object()) {
     for (const auto& [k, v] : detail.items()) j[k] = v;
   }
@@ -259,23 +269,38 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
     }
   }
 
-  // Screening: a shifted Sobol sample, in parallel, combined in index order.
-  if (!stopped && s.screening > 0) {
+  // Screening: a shifted Sobol sample, in parallel, combined in index order. `project` (or
+  // null): point i is mapped by the first projection, from i mod P on, that returns one (the
+  // derived screening); points no projection maps are skipped.
+  // Derived evaluations: (history index, projection that made it).
+  std::vector<std::pair<std::size_t, std::size_t>> derived_by;
+  auto screen = [&](Phase phase, bool project, const std::string& name) {
     std::vector<Run> runs(static_cast<std::size_t>(s.screening));
     std::vector<std::exception_ptr> errors(runs.size());
+    std::vector<std::size_t> used(runs.size(), 0);  // projection of each derived point
     // The first point (in index order) whose evaluation asks to stop: points after it are
     // skipped, or dropped if a thread had already taken them, so the phase keeps exactly the
     // points a one-thread run evaluates.
     std::atomic<long> first_stop{s.screening};
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (long i = 0; i < s.screening; ++i) {
-      runs[i] = make_run(Phase::kScreening, 0);
+      runs[i] = make_run(phase, 0);
       if (i > first_stop.load()) continue;
       try {
         const std::vector<double> u =
             analysis::ShiftedSobolPoint(options.seed, kScreeningStream, i, static_cast<int>(n));
         std::vector<double> x(n);
         for (std::size_t k = 0; k < n; ++k) x[k] = box.lower[k] + u[k] * (box.upper[k] - box.lower[k]);
+        if (project) {
+          const std::size_t P = options.projections.size();
+          std::optional<std::vector<double>> y;
+          for (std::size_t k = 0; k < P && !y; ++k) {
+            used[static_cast<std::size_t>(i)] = (static_cast<std::size_t>(i) + k) % P;
+            y = options.projections[used[static_cast<std::size_t>(i)]](x);
+          }
+          if (!y || y->size() != n) continue;
+          x = clamp(*y);
+        }
         EvaluateAt(runs[i], x);
         if (runs[i].stop_requested) {
           long seen = first_stop.load();
@@ -290,15 +315,25 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
     for (long i = 0; i < kept; ++i) {
       if (errors[i]) std::rethrow_exception(errors[i]);
     }
+    long evaluated = 0;
     for (long i = 0; i < kept; ++i) {
-      for (Evaluation& e : runs[i].evaluations) result.history.push_back(std::move(e));
+      for (Evaluation& e : runs[i].evaluations) {
+        if (project) derived_by.push_back({result.history.size(), used[static_cast<std::size_t>(i)]});
+        result.history.push_back(std::move(e));
+        ++evaluated;
+      }
     }
     if (first_stop.load() < s.screening) {
       stopped = true;
-      reasons.push_back("screening: stopped at point " + std::to_string(kept - 1) +
+      reasons.push_back(name + ": stopped at point " + std::to_string(kept - 1) +
                         " by the objective: " + runs[kept - 1].stop_message);
     }
-    if (!stopped) reasons.push_back("screening: " + std::to_string(s.screening) + " shifted-Sobol points");
+    if (!stopped) reasons.push_back(name + ": " + std::to_string(evaluated) + " shifted-Sobol points");
+  };
+  if (!stopped && s.screening > 0) screen(Phase::kScreening, false, "screening");
+  // The same sample on the projections' sets (a set of measure zero the sample never hits).
+  if (!stopped && s.screening > 0 && !options.projections.empty()) {
+    screen(Phase::kDerived, true, "derived screening");
   }
 
   // Global phase: NLopt's algorithms are sequential; seeded for the stochastic ones.
@@ -324,23 +359,78 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
     for (Evaluation& e : run.evaluations) result.history.push_back(std::move(e));
   }
 
-  // Local polish from the best distinct points so far, in parallel, combined in start order.
-  if (polish && !stopped) {
+  // The best `count` distinct points of the history (not failed), best first.
+  auto best_distinct = [&](int count) {
     std::vector<const Evaluation*> order;
     for (const Evaluation& e : result.history) order.push_back(&e);
     std::stable_sort(order.begin(), order.end(), [&](const Evaluation* a, const Evaluation* b) {
       return Better(a->value, b->value, options.maximise);
     });
-    std::vector<std::vector<double>> starts;
+    std::vector<std::vector<double>> best;
     for (const Evaluation* e : order) {
-      if (static_cast<int>(starts.size()) >= s.local_starts) break;
+      if (static_cast<int>(best.size()) >= count) break;
       if (e->failed) continue;
       bool distinct = true;
-      for (const std::vector<double>& x : starts) {
+      for (const std::vector<double>& x : best) {
         distinct = distinct && NormalisedDistance(x, e->x, box) > kDistinctStart;
       }
-      if (distinct) starts.push_back(e->x);
+      if (distinct) best.push_back(e->x);
     }
+    return best;
+  };
+
+  // Derived points of the best so far (sequential, in (point, projection) order: there are few).
+  if (!options.projections.empty() && !stopped && !result.history.empty()) {
+    long made = 0;
+    for (const std::vector<double>& x : best_distinct(std::max(1, s.local_starts))) {
+      for (std::size_t k = 0; k < options.projections.size() && !stopped; ++k) {
+        const std::optional<std::vector<double>> y = options.projections[k](x);
+        if (!y || y->size() != n || NormalisedDistance(*y, x, box) <= kDistinctStart) continue;
+        Run run = make_run(Phase::kDerived, 0);
+        EvaluateAt(run, clamp(*y));
+        ++made;
+        for (Evaluation& e : run.evaluations) {
+          derived_by.push_back({result.history.size(), k});
+          result.history.push_back(std::move(e));
+        }
+        if (run.stop_requested) {
+          stopped = true;
+          reasons.push_back("derived: stopped by the objective: " + run.stop_message);
+        }
+      }
+    }
+    if (!stopped && made > 0) reasons.push_back("derived: " + std::to_string(made) + " points");
+  }
+  // A polish of f∘projection from the best derived point, with the projection that made it: it
+  // searches along the projection's set (the coordinates the projection overrides are flat for
+  // it), which a polish of f leaves at once.
+  if (polish && !stopped && !derived_by.empty()) {
+    const std::pair<std::size_t, std::size_t>* best = nullptr;
+    for (const auto& d : derived_by) {
+      const Evaluation& e = result.history[d.first];
+      if (!e.failed && (best == nullptr || Better(e.value, result.history[best->first].value, options.maximise))) {
+        best = &d;
+      }
+    }
+    if (best != nullptr) {
+      Run run = make_run(Phase::kDerived, 1);
+      run.projection = &options.projections[best->second];
+      nlopt::opt local(LocalAlgorithm(s.local_algorithm, static_cast<unsigned>(n)),
+                       static_cast<unsigned>(n));
+      Configure(local, box, s, s.local_evaluations);
+      std::vector<double> step(n);
+      for (std::size_t k = 0; k < n; ++k) step[k] = kPolishStep * (box.upper[k] - box.lower[k]);
+      local.set_initial_step(step);
+      const std::vector<double> x0 = result.history[best->first].x;
+      reasons.push_back("derived polish " + s.local_algorithm + ": " + RunNlopt(local, run, x0));
+      stopped = run.stop_requested;
+      for (Evaluation& e : run.evaluations) result.history.push_back(std::move(e));
+    }
+  }
+
+  // Local polish from the best distinct points so far, in parallel, combined in start order.
+  if (polish && !stopped) {
+    const std::vector<std::vector<double>> starts = best_distinct(s.local_starts);
     std::vector<Run> runs(starts.size());
     std::vector<std::string> local_reasons(starts.size());
     std::vector<std::exception_ptr> errors(starts.size());

@@ -3,7 +3,8 @@
 ///
 /// Phases: warm starts; a screening sample (settings.screening points of a Sobol sequence shifted
 /// by the seed, evaluated in parallel); a global algorithm over the whole box (by name: DIRECT,
-/// DIRECT_L, CRS2, MLSL, ISRES, ESCH; skipped when max_evaluations is 0); then a local polish
+/// DIRECT_L, CRS2, MLSL, ISRES, ESCH; skipped when max_evaluations is 0); the caller's derived
+/// points of the best so far (OptimiseOptions::projections); then a local polish
 /// (BOBYQA, COBYLA, NELDERMEAD, SBPLX or none) from the best `local_starts` distinct points of
 /// all earlier phases, so the result is never worse than its own screening sample or warm starts. NLopt's global algorithms
 /// are sequential, so the polish starts run in parallel (OpenMP), each its own nlopt::opt, and
@@ -19,6 +20,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,7 +41,7 @@ struct ObjectiveValue {
 /// Evaluated concurrently from several threads in the parallel phases: no shared mutable state.
 using Objective = std::function<ObjectiveValue(const std::vector<double>& x)>;
 
-enum class Phase { kWarmStart, kScreening, kGlobal, kLocal, kRandom };
+enum class Phase { kWarmStart, kScreening, kGlobal, kDerived, kLocal, kRandom };
 const char* ToString(Phase phase);
 
 struct Evaluation {
@@ -71,6 +73,18 @@ struct OptimiseOptions {
   /// candidates. With settings.max_evaluations = 0 the global phase is skipped (polish only).
   std::vector<Evaluation> prior;
   std::vector<double> initial_x;  ///< x0 for the global phase (default: the box centre)
+  /// Derived points (phase kDerived, "derived"): after the screening, the same shifted-Sobol
+  /// points mapped by the projections (point i by the first, from i mod P on, that maps it);
+  /// after the global phase, each of the best
+  /// `local_starts` distinct points so far is mapped by each of `projections`; a point one
+  /// returns (same size) is evaluated, in (point, projection) order, and is a polish candidate
+  /// like any other; then one polish (the local algorithm, local_evaluations) of f∘projection
+  /// from the best derived point, with the projection that made it (start 1 of the phase),
+  /// searches along that projection's set. For a structure the caller knows and neither a
+  /// space-filling sample nor a polish of f can follow (the worst-case search: spins about a
+  /// principal axis, search/principal_spin.h). Empty, or no projection returns a point: no phase.
+  using Projection = std::function<std::optional<std::vector<double>>(const std::vector<double>&)>;
+  std::vector<Projection> projections;
 };
 
 struct OptimiseResult {

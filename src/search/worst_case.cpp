@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "search/principal_spin.h"
 #include "study/campaign_spec.h"
 
 namespace tumbledock::search {
@@ -194,6 +195,8 @@ WorstCaseResult FindWorstCase(const study::SimulationSpec& base, const Uncertain
   o.failure_value = kFailedRunObjective;
   o.warm_starts = settings.warm_starts;
   if (!settings.warm_starts.empty()) o.initial_x = settings.warm_starts.front();
+  // The best points with the spin moved onto a principal axis (search/principal_spin.h).
+  o.projections = PrincipalSpinProjections(base, set);
 
   WorstCaseResult r;
   r.search = Optimise(objective, box, o, progress);

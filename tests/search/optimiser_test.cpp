@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -196,6 +197,45 @@ TEST(Optimiser, ScreeningStopsAtTheFirstRequestForAnyThreadCount) {
     seen.push_back(xs);
   }
   EXPECT_EQ(seen[0], seen[1]);
+}
+
+}  // namespace
+}  // namespace tumbledock::search
+
+namespace tumbledock::search {
+namespace {
+
+/// A maximum on a set of measure zero: f(x, y) = exp(−(x − 0.6)²)·max(0, 1 − |y − 0.37|/0.002) on
+/// [−1, 1]² is 1 at (0.6, 0.37) and exactly 0 once |y − 0.37| ≥ 0.002: no sample of 16 points
+/// lands there, and a polish of f from them sees a flat function. The projection (x, y) ↦ (x, 0.37) — what the worst-case search knows
+/// about principal-axis spins — puts the best points on the ridge, and the polish of f∘projection
+/// climbs along it.
+TEST(Optimiser, ProjectionsFindAMaximumOnASetOfMeasureZero) {
+  const Objective ridge = [](const std::vector<double>& x) {
+    ObjectiveValue v;
+    const double y = std::abs(x[1] - 0.37) / 0.002;
+    v.value = std::exp(-(x[0] - 0.6) * (x[0] - 0.6)) * std::max(0.0, 1.0 - y);
+    return v;
+  };
+  OptimiseOptions o = Options("DIRECT_L", 0);
+  o.settings.screening = 16;
+  o.settings.local_evaluations = 30;
+  const OptimiseResult without = Optimise(ridge, Cube(1.0, 2), o);
+  EXPECT_LT(without.value, 0.01);
+  o.projections = {[](const std::vector<double>& x) -> std::optional<std::vector<double>> {
+    return std::vector<double>{x[0], 0.37};
+  }};
+  const OptimiseResult with = Optimise(ridge, Cube(1.0, 2), o);
+  EXPECT_GT(with.value, 0.999);
+  EXPECT_NEAR(with.x[0], 0.6, 0.05);
+  long derived = 0;
+  for (const Evaluation& e : with.history) {
+    if (e.phase != Phase::kDerived) continue;
+    ++derived;
+    EXPECT_EQ(e.x[1], 0.37);  // the history holds the points evaluated: on the ridge
+  }
+  EXPECT_GE(derived, 16 + 1);  // the projected sample and the polish along the ridge
+  EXPECT_NE(with.stop_reason.find("derived polish"), std::string::npos) << with.stop_reason;
 }
 
 }  // namespace
