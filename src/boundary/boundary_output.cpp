@@ -28,8 +28,8 @@ json FitJson(const study::BoundarySpec& b, const BoundaryRun& run) {
             {"loss_scale_deg_s", b.fit.loss_scale},
             {"exclude_below_deg_s", b.fit.exclude_below_deg_s},
             {"message", run.fit_message}};
-  if (b.fit.model == SurfaceModelKind::kPolynomial) {
-    f["degree"] = b.fit.degree;
+  if (b.fit.model == SurfaceModelKind::kPolynomial) f["degree"] = b.fit.degree;
+  {
     if (!b.fit.max_exponents.empty()) {
       json caps = json::object();
       for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
@@ -124,6 +124,7 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
               {"spin_evaluations", p.root.evaluations},
               {"simulations", p.simulations},
               {"fitted", p.HasRoot() && p.root.root >= b.fit.exclude_below_deg_s},
+              {"added_in_round", p.round},
               {"history", history}};
     if (p.HasRoot()) {
       o["bracket_deg_s"] = {p.root.lower, p.root.upper};
@@ -138,9 +139,9 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
     }
     points.push_back(o);
   }
+  const VerificationRound& final_round = run.Verification();
   json cases = json::array();
-  long correct = 0, ran = 0;
-  for (const VerificationCase& c : run.verification) {
+  for (const VerificationCase& c : final_round.cases) {
     json o = {{"index", c.index},
               {"coordinates", Coordinates(b, c.coordinates)},
               {"omega_fit", NumberOrNull(c.omega_fit)},
@@ -152,24 +153,38 @@ json BoundaryResultJson(const study::Study& s, const BoundaryRun& run, const jso
                 {"worst_peak_wheel_momentum", NumberOrNull(c.outcome.worst_peak)},
                 {"simulations", c.outcome.simulations},
                 {"correct", c.correct}});
-      ++ran;
-      correct += c.correct;
     } else {
       o["error"] = c.error;
     }
     cases.push_back(o);
   }
+  json rounds = json::array();
+  for (const VerificationRound& v : run.verification_rounds) {
+    long simulations = 0;
+    for (const VerificationCase& c : v.cases) simulations += c.outcome.simulations;
+    rounds.push_back({{"round", v.round},
+                      {"fitted_points", v.fitted_points},
+                      {"fit_rms_residual", v.fit_rms},
+                      {"fit_cv_rms", v.fit_cv_rms ? json(*v.fit_cv_rms) : json(nullptr)},
+                      {"runs", v.ran},
+                      {"correct", v.correct},
+                      {"correct_fraction", NumberOrNull(v.CorrectFraction())},
+                      {"points_added", v.points_added},
+                      {"simulations", simulations}});
+  }
   json verification = {{"points", b.verification.points},
                        {"inside_factor", b.verification.inside_factor},
                        {"outside_factor", b.verification.outside_factor},
                        {"min_spin_deg_s", b.verification.min_spin_deg_s},
-                       {"candidates_drawn", run.verification_drawn},
-                       {"skipped_low_spin", run.verification_skipped_low_spin},
-                       {"runs", ran},
-                       {"correct", correct},
-                       {"correct_fraction", ran > 0 ? json(static_cast<double>(correct) / ran)
-                                                    : json(nullptr)},
-                       {"message", run.verification_message},
+                       {"refinement_rounds", b.verification.refinement_rounds},
+                       {"round", final_round.round},
+                       {"candidates_drawn", final_round.drawn},
+                       {"skipped_low_spin", final_round.skipped_low_spin},
+                       {"runs", final_round.ran},
+                       {"correct", final_round.correct},
+                       {"correct_fraction", NumberOrNull(final_round.CorrectFraction())},
+                       {"message", final_round.message},
+                       {"rounds", rounds},
                        {"cases", cases}};
   long with_root = 0, censored = 0, failed = 0;
   for (const BoundaryPoint& p : run.points) {

@@ -28,7 +28,10 @@
 /// spanned by the fitted points, skipping (and counting) those whose fitted spin is below
 /// min_spin_deg_s; at ω_in = inside_factor·ω_fit(z_v) the independent search must find no
 /// saturation, at ω_out = outside_factor·ω_fit(z_v) it must find one; correct_fraction = correct /
-/// cases run.
+/// cases run. Refinement: a verification point with a misclassified run becomes a boundary point
+/// (searched from the saturating member an inside run found, checked), the surface is fitted
+/// again and verified on freshly drawn points, at most refinement_rounds times; the report's
+/// verification is the last round's, earlier rounds are listed.
 ///
 /// Parallelism and determinism: boundary points (and verification cases) run on `threads`
 /// OpenMP threads, each with a single-threaded inner search seeded by the study seed; results go
@@ -74,6 +77,7 @@ struct BoundaryPoint {
   std::string error;            ///< an exception's message (the point then has no root)
   std::vector<PointCheck> checks;          ///< independent checks, in order
   std::vector<double> uncorrected_roots;   ///< ω_crit before each correction [deg/s]
+  int round = 0;                ///< 0: a point of the design; r: added by refinement round r
   bool HasRoot() const { return error.empty() && root.HasRoot(); }
   bool Corrected() const { return !uncorrected_roots.empty(); }
   /// Checked, and the last check found no counterexample.
@@ -91,6 +95,23 @@ struct VerificationCase {
   std::string error;
 };
 
+/// One verification of a fitted surface (round 0: the design's fit; round r: the fit after
+/// refinement round r added points where round r − 1 failed).
+struct VerificationRound {
+  int round = 0;
+  std::vector<VerificationCase> cases;
+  std::string message;
+  long drawn = 0;             ///< candidate coordinates drawn
+  long skipped_low_spin = 0;  ///< of them, fitted spin undefined or < min_spin
+  long ran = 0;               ///< runs without an error
+  long correct = 0;           ///< of them, classified as the surface says
+  long points_added = 0;      ///< boundary points this round's failures added (0: the last)
+  int fitted_points = 0;      ///< of the fit it tested
+  double fit_rms = 0.0;       ///< [deg/s]
+  std::optional<double> fit_cv_rms;
+  double CorrectFraction() const;  ///< correct / ran; NaN when nothing ran
+};
+
 struct BoundaryRun {
   std::vector<BoundaryPoint> points;
   std::optional<SurfaceFit> fit;
@@ -99,10 +120,9 @@ struct BoundaryRun {
   /// Verification draws inside it; the figures draw the fit only inside it.
   std::vector<double> fit_box_min, fit_box_max;
   bool InFitBox(const std::vector<double>& z) const;
-  std::vector<VerificationCase> verification;
-  std::string verification_message;
-  long verification_drawn = 0;             ///< candidate coordinates drawn
-  long verification_skipped_low_spin = 0;  ///< of them, fitted spin undefined or < min_spin
+  /// Every verification round in order; the last one verifies the reported fit.
+  std::vector<VerificationRound> verification_rounds;
+  const VerificationRound& Verification() const { return verification_rounds.back(); }
   long points_checked = 0;       ///< points with a root that were checked independently
   long points_passed_first_check = 0;  ///< of them, no counterexample at the first check
   long points_corrected = 0;     ///< roots searched again after a counterexample

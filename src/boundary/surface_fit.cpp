@@ -67,14 +67,34 @@ void CheckModel(const SurfaceModelSpec& m) {
     if (!(m.wheel_momentum_max > 0 && m.chaser_inertia > 0)) {
       throw std::invalid_argument("surface fit: physical model needs H_max > 0 and I > 0");
     }
+    if (!m.max_exponents.empty() && m.max_exponents.size() != m.coordinates.size()) {
+      throw std::invalid_argument("surface fit: one modulation degree per coordinate needed");
+    }
+    for (int degree : m.max_exponents) {
+      if (degree > kMaxModulationDegree) {
+        throw std::invalid_argument("surface fit: a modulation degree above " +
+                                    std::to_string(kMaxModulationDegree));
+      }
+    }
   }
+}
+
+/// d [mm] of a point: its misalignment coordinate, or the study's fixed value.
+double Misalignment(const SurfaceModelSpec& m, const std::vector<double>& z) {
+  return m.misalignment_coordinate >= 0 ? z[static_cast<std::size_t>(m.misalignment_coordinate)]
+                                        : m.fixed_misalignment_mm;
 }
 
 /// What every residual of one fit shares: the model, the monomials, the scaling.
 struct ModelData {
   SurfaceModelSpec spec;
   std::vector<std::vector<int>> monomials;
-  std::vector<int> others;  ///< physical model: coordinates that modulate a and b
+  /// Physical model: the terms ẑ_j^p that modulate a and b (coordinate j, power p), in order.
+  struct Modulation {
+    int coordinate;
+    int power;
+  };
+  std::vector<Modulation> modulations;
 
   explicit ModelData(const SurfaceModelSpec& s) : spec(s) {
     CheckModel(s);
@@ -89,7 +109,11 @@ struct ModelData {
       }
     } else {
       for (int j = 0; j < D; ++j) {
-        if (j != s.misalignment_coordinate) others.push_back(j);
+        if (j == s.misalignment_coordinate) continue;
+        const int degree = s.max_exponents.empty() || s.max_exponents[static_cast<std::size_t>(j)] < 0
+                               ? 1
+                               : s.max_exponents[static_cast<std::size_t>(j)];
+        for (int p = 1; p <= degree; ++p) modulations.push_back({j, p});
       }
     }
   }
@@ -106,7 +130,7 @@ struct ModelData {
   int Count() const {
     return spec.kind == SurfaceModelKind::kPolynomial
                ? static_cast<int>(monomials.size())
-               : 3 + 2 * static_cast<int>(others.size());
+               : 3 + 2 * static_cast<int>(modulations.size());
   }
 
   template <typename T>
@@ -126,14 +150,13 @@ struct ModelData {
     }
     T a = theta[0];
     T b = theta[1];
-    for (std::size_t j = 0; j < others.size(); ++j) {
-      const double zj = zh[static_cast<std::size_t>(others[j])];
-      a += theta[3 + 2 * j] * zj;
-      b += theta[4 + 2 * j] * zj;
+    for (std::size_t k = 0; k < modulations.size(); ++k) {
+      const double term = std::pow(zh[static_cast<std::size_t>(modulations[k].coordinate)],
+                                   modulations[k].power);
+      a += theta[3 + 2 * k] * term;
+      b += theta[4 + 2 * k] * term;
     }
-    const double d_mm = spec.misalignment_coordinate >= 0
-                            ? z[static_cast<std::size_t>(spec.misalignment_coordinate)]
-                            : spec.fixed_misalignment_mm;
+    const double d_mm = Misalignment(spec, z);
     // What the approach impulse's torque leaves of H_max (c·d: the impulse m·Δv acting d off the
     // centre of mass, independent of the spin); nothing left: saturated at any spin.
     const T H = spec.wheel_momentum_max - theta[2] * d_mm;
@@ -141,12 +164,19 @@ struct ModelData {
       *omega_deg_s = T(0.0);
       return true;
     }
-    const T aI = a * spec.chaser_inertia;
-    const T disc = aI * aI + 4.0 * H * d_mm * b;
+    // Two peaks, the first to reach H' sets ω_crit: the acquisition's overshoot a·I·ω (early,
+    // before the misalignment load has grown) and the settled tracking momentum I·ω plus the
+    // load b·d·ω² accumulated over the approach (late).
+    const double I = spec.chaser_inertia;
+    const T aI = a * I;
+    if (!(aI > T(0.0))) return false;
+    const T acquisition = H / aI;
+    const T disc = I * I + 4.0 * H * d_mm * b;
     if (!(disc > T(0.0))) return false;
-    const T den = aI + sqrt(disc);
+    const T den = I + sqrt(disc);
     if (!(den > T(0.0))) return false;
-    *omega_deg_s = (2.0 * kRadToDeg) * H / den;
+    const T load = 2.0 * H / den;
+    *omega_deg_s = kRadToDeg * (acquisition < load ? acquisition : load);
     return true;
   }
 };
@@ -174,15 +204,20 @@ Eigen::VectorXd InitialGuess(const ModelData& m, const std::vector<std::vector<d
     theta[0] = mean / static_cast<double>(omega.size());
     return theta;
   }
-  // a₀ = 1 (the tracking bound); b₀ from H = I·ω + b·d·ω², averaged over points with d > 0.
-  theta[0] = 1.0;
+  // a₀ from the point of least misalignment (the acquisition peak H = a·I·ω there), at least a
+  // little above 1 so that the acquisition branch starts active where it should be (at a₀ = 1 it
+  // never is below the load branch, and a would get no gradient); b₀ from H = I·ω + b·d·ω²,
+  // averaged over the points with d > 0.
   const double H = m.spec.wheel_momentum_max, I = m.spec.chaser_inertia;
+  std::size_t least = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    if (Misalignment(m.spec, z[i]) < Misalignment(m.spec, z[least])) least = i;
+  }
+  theta[0] = omega[least] > 0 ? std::max(1.01, H / (I * omega[least] / kRadToDeg)) : 1.2;
   double sum = 0.0;
   int count = 0;
   for (std::size_t i = 0; i < z.size(); ++i) {
-    const double d = m.spec.misalignment_coordinate >= 0
-                         ? z[i][static_cast<std::size_t>(m.spec.misalignment_coordinate)]
-                         : m.spec.fixed_misalignment_mm;
+    const double d = Misalignment(m.spec, z[i]);
     const double w = omega[i] / kRadToDeg;
     if (d > 0 && w > 0) {
       sum += std::max(0.0, (H - I * w) / (d * w * w));
@@ -267,9 +302,14 @@ std::vector<std::string> SurfaceModelSpec::CoefficientNames() const {
     return names;
   }
   names = {"a0", "b0", "c0"};
-  for (int j : m.others) {
-    names.push_back("a_" + coordinates[static_cast<std::size_t>(j)].name);
-    names.push_back("b_" + coordinates[static_cast<std::size_t>(j)].name);
+  for (const ModelData::Modulation& t : m.modulations) {
+    std::string term = coordinates[static_cast<std::size_t>(t.coordinate)].name;
+    if (t.power > 1) {
+      term += '^';
+      term += std::to_string(t.power);
+    }
+    names.push_back("a_" + term);
+    names.push_back("b_" + term);
   }
   return names;
 }

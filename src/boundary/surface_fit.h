@@ -6,18 +6,22 @@
 ///  - polynomial, total degree p: ω(z) = Σ_{|α| ≤ p} θ_α·Π_j ẑ_j^{α_j}, C(D + p, p) coefficients
 ///    (monomials in graded lexicographic order, the constant first), optionally with a cap on each
 ///    coordinate's exponent (max_exponents);
-///  - tracking_plus_misalignment (physics, see docs/boundary.md): the wheels hold the tracking
-///    momentum ≈ a·I·ω (a chaser that ends up turning with the debris stores |I_C·w_DI|, a ≥ 1
-///    covers the acquisition overshoot) plus the misalignment's secular load ≈ b·d·ω² (the
-///    centripetal thrust ∝ ω² acting d off the centre of mass over an approach of fixed length).
-///    The approach itself loads the wheels by c·d whatever the spin (the impulse m·Δv that cancels
-///    the initial relative velocity acts d off the centre of mass: |d × m·Δv| ≤ d·100 N·s here).
-///    H(ω) = c·d + a·I·ω + b·d·ω² = H_max gives, with H' = H_max − c·d,
-///         ω_crit = 2·H' / (a·I + √((a·I)² + 4·b·d·H'))   [rad/s, reported in deg/s]
-///    (the cancellation-free root; d = 0 gives the bound H_max/(a·I); H' ≤ 0 gives 0). a = a₀ + Σ_j a_j·ẑ_j and
-///    b = b₀ + Σ_j b_j·ẑ_j over the coordinates other than the misalignment (d in mm, from its
-///    coordinate, or fixed). Coefficients: a₀, b₀ [N·m·s/(mm·(rad/s)²)], c₀ [N·m·s/mm], then a_j,
-///    b_j per other coordinate.
+///  - tracking_plus_misalignment (physics, see docs/boundary.md): the wheels' peak is the larger
+///    of two peaks. Early, the attitude acquisition overshoots the tracking momentum: a·I·ω
+///    (a ≥ 1; a chaser that ends up turning with the debris stores |I_C·w_DI| ≤ I·ω). Late, the
+///    settled tracking momentum I·ω plus the misalignment's secular load b·d·ω² (the centripetal
+///    thrust ∝ ω² acting d off the centre of mass over an approach of fixed length). Both carry
+///    the approach's own load c·d whatever the spin (the impulse m·Δv that cancels the initial
+///    relative velocity acts d off the centre of mass: |d × m·Δv| ≤ d·100 N·s here). With
+///    H' = H_max − c·d the first to reach H' sets
+///         ω_crit = min(H'/(a·I), 2·H' / (I + √(I² + 4·b·d·H')))   [rad/s, reported in deg/s]
+///    (the cancellation-free root; d = 0 gives the acquisition bound H_max/(a·I); H' ≤ 0 gives
+///    0). a and b are modulated by the coordinates other than the misalignment (d in mm, from
+///    its coordinate, or fixed): a = a₀ + Σ_j Σ_{p=1..P_j} a_{j,p}·ẑ_j^p, b likewise, with P_j
+///    the coordinate's modulation degree (max_exponents; default 1, 0: not modulated).
+///    Coefficients: a₀, b₀ [N·m·s/(mm·(rad/s)²)], c₀ [N·m·s/mm], then a_{j,p}, b_{j,p} for each
+///    other coordinate j and power p. a is determined only by points where the acquisition peak
+///    is the larger (d ≈ 0): without them its covariance is rank-deficient (said so).
 /// Residuals r_i = ω_model(z_i) − ω_i in the data's unit (deg/s), with an optional robust loss
 /// (Huber or Cauchy, scale δ in that unit). Covariance: ceres::Covariance (J^T J)⁻¹ at the
 /// solution, scaled by the residual variance s² = Σ r_i² / (n − P) (the noise level is not known a
@@ -31,6 +35,9 @@
 #include <vector>
 
 namespace tumbledock::boundary {
+
+/// The highest power of a coordinate that modulates the physical model's a and b.
+inline constexpr int kMaxModulationDegree = 3;
 
 enum class SurfaceModelKind { kPolynomial, kTrackingPlusMisalignment };
 const char* ToString(SurfaceModelKind kind);
@@ -49,6 +56,8 @@ struct SurfaceModelSpec {
   /// polynomial: per-coordinate cap on the exponent (empty, or −1 for a coordinate: only the total
   /// degree limits it). E.g. degree 7 with caps {6, 1}: degree 6 in the misalignment, linear in R̃
   /// (a boundary that drops steeply in one coordinate and barely moves in the other).
+  /// tracking_plus_misalignment: the degree (0..kMaxModulationDegree) of the polynomial in a
+  /// coordinate that modulates a and b (−1 or empty: 1; the misalignment's entry is unused).
   std::vector<int> max_exponents;
   std::vector<CoordinateRange> coordinates;
   // tracking_plus_misalignment:

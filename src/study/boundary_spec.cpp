@@ -203,16 +203,20 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
     r.AddIssue("/boundary/fit/degree", "only the polynomial model has a degree");
   }
   if (r.Has("/boundary/fit/degrees")) {
-    if (b.fit.model != boundary::SurfaceModelKind::kPolynomial) {
-      r.AddIssue("/boundary/fit/degrees", "only the polynomial model has degrees");
-    }
+    // Polynomial: a cap on each coordinate's exponent. Physical model: the degree of the
+    // polynomial in a coordinate that modulates a and b (d itself enters through the model).
+    const bool polynomial = b.fit.model == boundary::SurfaceModelKind::kPolynomial;
     b.fit.max_exponents.assign(b.coordinates.size(), -1);
     for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
       const std::string at = "/boundary/fit/degrees/" + b.coordinates[j].name;
-      if (r.Has(at)) {
-        b.fit.max_exponents[j] =
-            static_cast<int>(r.Integer(at, 0, Bounds{0.0, std::nullopt, 12.0}));
+      if (!r.Has(at)) continue;
+      if (!polynomial && b.coordinates[j].name == "misalignment_mm") {
+        r.AddIssue(at, "the misalignment enters the tracking_plus_misalignment model through its "
+                       "closed form; only the other coordinates have a modulation degree");
+        continue;
       }
+      const double max_degree = polynomial ? 12.0 : boundary::kMaxModulationDegree;
+      b.fit.max_exponents[j] = static_cast<int>(r.Integer(at, 0, Bounds{0.0, std::nullopt, max_degree}));
     }
     const json& degrees = section.at("fit").at("degrees");
     for (auto it = degrees.begin(); degrees.is_object() && it != degrees.end(); ++it) {
@@ -255,6 +259,8 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
                    ? b.spin.x_tolerance_abs / (b.verification.outside_factor - 1.0)
                    : 0.0,
                Bounds::NonNegative());
+  b.verification.refinement_rounds = static_cast<int>(
+      r.Integer(v + "/refinement_rounds", 2, Bounds{0.0, std::nullopt, 10.0}));
   {
     // Defaults scale with the inner search's dimension: the check must search at least as hard
     // per coordinate as an adequate inner search (study/search_spec.h).

@@ -16,7 +16,7 @@
 ///     "stop_margin": ε, "stop_at_first_saturation": true,
 ///     "fit": {"model": "polynomial" | "tracking_plus_misalignment", "degree",
 ///             "degrees": {"<coordinate>": max exponent}, "exclude_below_deg_s", "loss", "loss_scale_deg_s", "cv_folds"},
-///     "verification": {"points", "inside_factor", "outside_factor", "min_spin_deg_s",
+///     "verification": {"points", "inside_factor", "outside_factor", "min_spin_deg_s", "refinement_rounds",
 ///                      "independent": {"samples", "polishes", "polish_evaluations",
 ///                                      "max_corrections"}},
 ///     "reference": {"label", "spin_deg_s"}        (drawn on the acceptable-area plots)
@@ -76,6 +76,9 @@ struct BoundaryVerificationSpec {
   long independent_polish_evaluations = 0;
   /// Root searches again per point after counterexamples, before the point is unresolved.
   int max_corrections = 2;
+  /// Verification rounds that may add boundary points where the previous round misclassified a
+  /// run, before the last round's rate is reported (0: verify the design's fit only).
+  int refinement_rounds = 2;
 };
 
 struct BoundarySpec {

@@ -33,7 +33,7 @@ json SmallStudy() {
       "spin_deg_s": {"initial_lower": 8, "initial_upper": 26, "min": 0, "max": 60,
                      "tolerance": 0.05, "max_evaluations": 20},
       "fit": {"model": "tracking_plus_misalignment", "cv_folds": 0},
-      "verification": {"points": 4,
+      "verification": {"points": 4, "refinement_rounds": 0,
                        "independent": {"samples": 24, "polishes": 1, "polish_evaluations": 15}}
     }
   })");
@@ -58,9 +58,10 @@ TEST(BoundaryStudy, FittedSurfaceSeparatesSaturatingFromSafeRuns) {
   EXPECT_GT(run.points.front().root.root, run.points.back().root.root);
   ASSERT_TRUE(run.fit.has_value()) << run.fit_message;
   EXPECT_TRUE(run.fit->converged) << run.fit->termination;
-  ASSERT_EQ(run.verification.size(), 8u);
+  ASSERT_EQ(run.verification_rounds.size(), 1u);  // refinement_rounds 0: the design's fit
+  ASSERT_EQ(run.Verification().cases.size(), 8u);
   long correct = 0, ran = 0;
-  for (const VerificationCase& c : run.verification) {
+  for (const VerificationCase& c : run.Verification().cases) {
     ASSERT_TRUE(c.error.empty()) << c.error;
     ++ran;
     correct += c.correct;
@@ -73,6 +74,61 @@ TEST(BoundaryStudy, FittedSurfaceSeparatesSaturatingFromSafeRuns) {
   EXPECT_TRUE(result["points"][0]["omega_crit"].is_number());
   EXPECT_TRUE(result["fit"]["covariance"].is_array());
   EXPECT_TRUE(result["verification"]["correct_fraction"].is_number());
+}
+
+/// A surface that cannot be right (a constant through points from ≈ 21 to ≈ 6 deg/s) fails its
+/// verification; refinement turns each failed verification point into a boundary point (its
+/// root searched, warm-started from the saturating member found), fits again and verifies on
+/// fresh points.
+TEST(BoundaryStudy, RefinementAddsPointsWhereTheVerificationFailedAndVerifiesAfresh) {
+  json doc = SmallStudy();
+  doc["boundary"]["coordinates"]["misalignment_mm"]["points"] = 3;
+  doc["boundary"]["fit"] = {{"model", "polynomial"}, {"degree", 0}, {"cv_folds", 0}};
+  doc["boundary"]["verification"]["points"] = 3;
+  doc["boundary"]["verification"]["refinement_rounds"] = 1;
+  const study::Study s = study::LoadStudyFromJson(doc, "refinement.json");
+  BoundaryOptions options;
+  options.threads = 2;
+  options.quiet = true;
+  const BoundaryRun run = RunBoundaryStudy(s, options);
+  ASSERT_EQ(run.verification_rounds.size(), 2u);
+  const VerificationRound& first = run.verification_rounds[0];
+  const VerificationRound& second = run.verification_rounds[1];
+  ASSERT_LT(first.correct, first.ran);  // the constant is wrong somewhere
+  // One new point per verification point with a misclassified run, at its coordinates.
+  std::vector<std::vector<double>> failed;
+  for (const VerificationCase& c : first.cases) {
+    if (!c.correct && (failed.empty() || failed.back() != c.coordinates)) failed.push_back(c.coordinates);
+  }
+  EXPECT_EQ(first.points_added, static_cast<long>(failed.size()));
+  ASSERT_EQ(run.points.size(), 3u + failed.size());
+  for (std::size_t k = 0; k < failed.size(); ++k) {
+    const BoundaryPoint& p = run.points[3 + k];
+    EXPECT_EQ(p.round, 1);
+    EXPECT_EQ(p.coordinates, failed[k]);
+    EXPECT_TRUE(p.HasRoot()) << p.root.message;
+  }
+  // The refit uses them; the second round verifies it on freshly drawn coordinates.
+  ASSERT_TRUE(run.fit.has_value());
+  EXPECT_EQ(run.fit->points, static_cast<int>(run.points.size()));
+  EXPECT_EQ(second.fitted_points, run.fit->points);
+  EXPECT_EQ(second.points_added, 0);
+  for (const VerificationCase& c : second.cases) {
+    for (const VerificationCase& d : first.cases) EXPECT_NE(c.coordinates, d.coordinates);
+  }
+  const json result = BoundaryResultJson(s, run, json::object());
+  EXPECT_EQ(result["verification"]["round"], 1);
+  ASSERT_EQ(result["verification"]["rounds"].size(), 2u);
+  EXPECT_EQ(result["verification"]["rounds"][0]["points_added"], first.points_added);
+  EXPECT_EQ(result["verification"]["runs"], second.ran);
+  EXPECT_EQ(result["points"].back()["added_in_round"], 1);
+  // Every run is counted once.
+  long simulations = 0;
+  for (const BoundaryPoint& p : run.points) simulations += p.simulations;
+  for (const VerificationRound& v : run.verification_rounds) {
+    for (const VerificationCase& c : v.cases) simulations += c.outcome.simulations;
+  }
+  EXPECT_EQ(run.simulations, simulations);
 }
 
 TEST(BoundaryStudy, CensoredPointIsReportedNotFaked) {

@@ -133,12 +133,15 @@ TEST(SurfaceFit, CrossValidationDetectsUnderfitting) {
   EXPECT_GE(*right.cv_rms, right.rms_residual * 0.99);
 }
 
+/// The physical model written out independently: a = 1.1 + 0.05ẑ_R, b = 3 + 0.4ẑ_R (N·m·s per mm
+/// per (rad/s)²), c = 0.04 N·m·s/mm, H_max = 1, I = 2.2; ω_crit is the smaller of the roots of
+/// a·I·ω = H' (the acquisition peak) and I·ω + b·d·ω² = H' (the settled tracking plus the load).
 double TruePhysical(const std::vector<double>& z) {
-  // a = 1.1 + 0.05ẑ_R, b = 3 + 0.4ẑ_R (N·m·s per mm per (rad/s)²), c = 0.04 N·m·s/mm,
-  // H_max = 1, I = 2.2.
   const double r = 2 * (z[1] - 120.0) / 80.0 - 1;
   const double a = 1.1 + 0.05 * r, b = 3.0 + 0.4 * r, d = z[0], H = 1.0 - 0.04 * d, I = 2.2;
-  return 2 * H / (a * I + std::sqrt(a * a * I * I + 4 * b * d * H)) * 180.0 / M_PI;
+  const double acquisition = H / (a * I);
+  const double load = d > 0 ? (-I + std::sqrt(I * I + 4 * b * d * H)) / (2 * b * d) : H / I;
+  return std::min(acquisition, load) * 180.0 / M_PI;
 }
 
 SurfaceModelSpec Physical() {
@@ -151,6 +154,19 @@ SurfaceModelSpec Physical() {
   return m;
 }
 
+/// `n` random points plus points at d = 0 (where the acquisition peak decides and a is
+/// determined) and d = 0.05 mm (still the acquisition: the branches meet at d ≈ 0.18 mm here).
+void SamplePhysical(Noise& noise, int n, double sigma, std::vector<std::vector<double>>* z,
+                    std::vector<double>* w) {
+  Sample(noise, n, sigma, z, w, TruePhysical);
+  for (double d : {0.0, 0.05}) {
+    for (double R : {120.0, 160.0, 200.0}) {
+      z->push_back({d, R});
+      w->push_back(TruePhysical(z->back()) + sigma * noise.Normal());
+    }
+  }
+}
+
 TEST(SurfaceFit, PhysicalModelRecoversItsCoefficients) {
   const SurfaceModelSpec m = Physical();
   const std::vector<std::string> names = m.CoefficientNames();
@@ -161,14 +177,15 @@ TEST(SurfaceFit, PhysicalModelRecoversItsCoefficients) {
     Noise noise(3);
     std::vector<std::vector<double>> z;
     std::vector<double> w;
-    Sample(noise, 20, 0.0, &z, &w, TruePhysical);
+    SamplePhysical(noise, 20, 0.0, &z, &w);
     const SurfaceFit fit = FitSurface(m, z, w);
     EXPECT_TRUE(fit.converged) << fit.termination;
     // Nonlinear, but exact data: Ceres converges to the truth within its tolerances.
     EXPECT_LT((fit.coefficients - truth).cwiseAbs().maxCoeff(), 1e-6) << fit.coefficients.transpose();
-    // At d = 0 the model is the tracking bound H/(a·I).
+    // At d = 0 the model is the acquisition bound H/(a·I); far out the load branch decides.
     EXPECT_NEAR(PredictSurface(m, fit.coefficients, {0.0, 160.0}),
                 1.0 / (1.1 * 2.2) * 180 / M_PI, 1e-6);
+    EXPECT_NEAR(PredictSurface(m, fit.coefficients, {9.0, 130.0}), TruePhysical({9.0, 130.0}), 1e-6);
   }
   // Noisy (σ = 0.1 deg/s): each coefficient within 3.5 of its standard errors (a 99.95% band).
   int outside = 0;
@@ -176,7 +193,7 @@ TEST(SurfaceFit, PhysicalModelRecoversItsCoefficients) {
     Noise noise(100 + seed);
     std::vector<std::vector<double>> z;
     std::vector<double> w;
-    Sample(noise, 30, 0.1, &z, &w, TruePhysical);
+    SamplePhysical(noise, 30, 0.1, &z, &w);
     const SurfaceFit fit = FitSurface(m, z, w);
     ASSERT_TRUE(fit.covariance.has_value());
     for (int k = 0; k < 5; ++k) {
@@ -184,6 +201,47 @@ TEST(SurfaceFit, PhysicalModelRecoversItsCoefficients) {
     }
   }
   EXPECT_LE(outside, 1);
+}
+
+/// A modulation of degree 2 follows an extremum inside the range (the inertia ratio of an
+/// axisymmetric debris: the sphere, k = 1, is the worst); degree 1 cannot. Truth: b = 3 + 2·(k − 1)²
+/// with ẑ = (k − 1.75)/1.25, i.e. b = 3 + 2·(1.25ẑ + 0.75)² = 4.125 + 3.75ẑ + 3.125ẑ²; a = 1.2.
+TEST(SurfaceFit, PhysicalModelWithAQuadraticModulationFollowsAnInteriorExtremum) {
+  SurfaceModelSpec m;
+  m.kind = SurfaceModelKind::kTrackingPlusMisalignment;
+  m.coordinates = {{"inertia_ratio", 0.5, 3.0}, {"misalignment_mm", 0.0, 3.0}};
+  m.misalignment_coordinate = 1;
+  m.wheel_momentum_max = 1.0;
+  m.chaser_inertia = 2.2;
+  auto truth = [](double k, double d) {
+    const double b = 3 + 2 * (k - 1) * (k - 1), H = 1.0 - 0.1 * d, I = 2.2;
+    const double load = d > 0 ? (-I + std::sqrt(I * I + 4 * b * d * H)) / (2 * b * d) : H / I;
+    return std::min(H / (1.2 * I), load) * 180.0 / M_PI;
+  };
+  std::vector<std::vector<double>> z;
+  std::vector<double> w;
+  for (double k : {0.5, 1.0, 1.5, 2.0, 3.0}) {
+    for (double d : {0.0, 0.75, 1.5, 2.25, 3.0}) {
+      z.push_back({k, d});
+      w.push_back(truth(k, d));
+    }
+  }
+  m.max_exponents = {2, -1};
+  ASSERT_EQ(m.CoefficientNames(), (std::vector<std::string>{"a0", "b0", "c0", "a_inertia_ratio",
+                                                            "b_inertia_ratio", "a_inertia_ratio^2",
+                                                            "b_inertia_ratio^2"}));
+  const SurfaceFit quadratic = FitSurface(m, z, w);
+  EXPECT_LT(quadratic.max_residual, 1e-6) << quadratic.coefficients.transpose();
+  const std::vector<std::string> names = quadratic.coefficient_names;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const double expected = names[k] == "a0" ? 1.2 : names[k] == "b0" ? 4.125 : names[k] == "c0" ? 0.1
+                            : names[k] == "b_inertia_ratio" ? 3.75 : names[k] == "b_inertia_ratio^2" ? 3.125
+                                                                                                      : 0.0;
+    EXPECT_NEAR(quadratic.coefficients[static_cast<int>(k)], expected, 1e-5) << names[k];
+  }
+  m.max_exponents = {1, -1};
+  const SurfaceFit linear = FitSurface(m, z, w);
+  EXPECT_GT(linear.max_residual, 0.3);  // deg/s: a straight line through a valley misses it
 }
 
 TEST(SurfaceFit, RobustLossResistsAnOutlier) {
