@@ -65,6 +65,12 @@ json BoundarySummary(const json& r) {
            {"points_corrected", check.value("points_corrected", json())},
            {"points_unresolved", check.value("points_unresolved", json())},
            {"simulations", r.value("simulations", json())}};
+  // Refinement (boundary_study.h): the rounds verified and the points their failures added.
+  const json rounds = r["verification"].value("rounds", json::array());
+  long added = 0;
+  for (const json& v : rounds) added += v.value("points_added", 0L);
+  out["verification_rounds"] = rounds.size();
+  out["points_added_by_refinement"] = added;
   json crit = json::array();
   for (const json& p : r["points"]) {
     if (p["omega_crit"].is_number()) crit.push_back(p["omega_crit"]);

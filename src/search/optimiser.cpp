@@ -328,7 +328,11 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
       reasons.push_back(name + ": stopped at point " + std::to_string(kept - 1) +
                         " by the objective: " + runs[kept - 1].stop_message);
     }
-    if (!stopped) reasons.push_back(name + ": " + std::to_string(evaluated) + " shifted-Sobol points");
+    // A derived screening that mapped nothing (a spherical debris has no principal axes to
+    // project on) leaves no trace.
+    if (!stopped && (evaluated > 0 || !project)) {
+      reasons.push_back(name + ": " + std::to_string(evaluated) + " shifted-Sobol points");
+    }
   };
   if (!stopped && s.screening > 0) screen(Phase::kScreening, false, "screening");
   // The same sample on the projections' sets (a set of measure zero the sample never hits).
