@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/atomic_file.h"
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace tumbledock::analysis {
@@ -24,7 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 /// A terminal's bar is redrawn at most this often [s] (a redraw per case would flicker).
 constexpr double kBarRefresh = 0.25;
 /// A log (not a terminal) gets a line at most this often [s], and at least every 5% of cases.

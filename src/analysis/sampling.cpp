@@ -8,12 +8,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace tumbledock::analysis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// 2⁻⁵³: the spacing of the 53-bit uniforms; a normal's u is kept this far inside (0, 1)
 /// because Φ⁻¹(0) = −∞ (Sobol point 0 and LHS can hit u = 0 exactly).
 constexpr double kUnitSpacing = 1.0 / 9007199254740992.0;

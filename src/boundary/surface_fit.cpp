@@ -10,10 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/constants.h"
+
 namespace tumbledock::boundary {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 /// Exponent vectors of the monomials of total degree ≤ p in D variables, graded (degree 0, 1, ...)
 /// and, within a degree, lexicographic with the first variable's exponent descending.
