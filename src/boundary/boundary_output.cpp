@@ -276,12 +276,17 @@ std::vector<std::string> PlotBoundary(const std::string& directory, const study:
         }
       }
     }
-    // Figure 1: ω_crit against coordinate j.
+    // Figure 1: ω_crit against coordinate j; the y range holds the physical bound (gnuplot's
+    // autoscale stops at the largest point and drew the bound's line over the title).
+    double y_top = 1.08 * bound;
+    for (const BoundaryPoint& p : run.points) {
+      if (p.HasRoot()) y_top = std::max(y_top, 1.05 * p.root.root);
+    }
     const std::string f1 = "boundary_" + c.name + ".png";
     gp << "\nset output '" << f1 << "'\n"
        << report::GnuplotTitle(s.name + ": critical spin against " + c.name) << "set xlabel "
        << report::GnuplotLiteral(c.name) << " noenhanced\nset ylabel "
-       << "'omega_{crit} [deg/s]'\nunset arrow\nunset object\nset arrow from graph 0, first "
+       << "'omega_{crit} [deg/s]'\nset yrange [0:" << Num(y_top) << "]\nunset arrow\nunset object\nset arrow from graph 0, first "
        << Num(bound) << " to graph 1, first " << Num(bound)
        << " nohead dt 2 lw 2 lc rgb 'red'\nplot 'boundary_points.dat' using " << pcol << ":" << wcol
        << " with points pt 7 ps 1.3 lc rgb 'black' title 'boundary points (root search)'";
