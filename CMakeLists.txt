@@ -17,14 +17,6 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TumbledockHelpers)
 include(TumbledockDependencies)
 
-# The git commit goes into every report's provenance.
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE TUMBLEDOCK_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT TUMBLEDOCK_GIT_COMMIT)
-  set(TUMBLEDOCK_GIT_COMMIT "unknown")
-endif()
-
 # Lowest layer first: a folder may only link folders above it in this list.
 add_subdirectory(src/core)
 add_subdirectory(src/math)

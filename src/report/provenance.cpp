@@ -3,6 +3,7 @@
 #include <ctime>
 
 #include "report/build_info.h"
+#include "report/git_commit.h"
 
 namespace tumbledock::report {
 
