@@ -7,6 +7,7 @@ set output 'boundary_inertia_ratio.png'
 set title 'boundary-cylinder: critical spin against inertia_ratio' noenhanced
 set xlabel 'inertia_ratio' noenhanced
 set ylabel 'omega_{crit} [deg/s]'
+set yrange [0:28.12701903]
 unset arrow
 unset object
 set arrow from graph 0, first 26.04353614 to graph 1, first 26.04353614 nohead dt 2 lw 2 lc rgb 'red'
@@ -36,6 +37,7 @@ set output 'boundary_misalignment_mm.png'
 set title 'boundary-cylinder: critical spin against misalignment_mm' noenhanced
 set xlabel 'misalignment_mm' noenhanced
 set ylabel 'omega_{crit} [deg/s]'
+set yrange [0:28.12701903]
 unset arrow
 unset object
 set arrow from graph 0, first 26.04353614 to graph 1, first 26.04353614 nohead dt 2 lw 2 lc rgb 'red'
