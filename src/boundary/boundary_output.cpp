@@ -29,14 +29,13 @@ json FitJson(const study::BoundarySpec& b, const BoundaryRun& run) {
             {"exclude_below_deg_s", b.fit.exclude_below_deg_s},
             {"message", run.fit_message}};
   if (b.fit.model == SurfaceModelKind::kPolynomial) f["degree"] = b.fit.degree;
-  {
-    if (!b.fit.max_exponents.empty()) {
-      json caps = json::object();
-      for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
-        if (b.fit.max_exponents[j] >= 0) caps[b.coordinates[j].name] = b.fit.max_exponents[j];
-      }
-      f["degrees"] = caps;
+  // Polynomial: exponent caps; physical model: modulation degrees (study/boundary_spec.h).
+  if (!b.fit.max_exponents.empty()) {
+    json caps = json::object();
+    for (std::size_t j = 0; j < b.coordinates.size(); ++j) {
+      if (b.fit.max_exponents[j] >= 0) caps[b.coordinates[j].name] = b.fit.max_exponents[j];
     }
+    f["degrees"] = caps;
   }
   if (!run.fit) {
     f.update({{"status", "not_fitted"}, {"coefficient_names", json::array()},

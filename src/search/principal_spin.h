@@ -8,10 +8,11 @@
 /// (measured, boundary-cylinder: spin 8.6 deg/s at 1.5 mm, k = 0.5, a 1.5° axial tilt of a
 /// transverse spin lowers the peak demand from 1.017 to 0.936 N·m·s). The worst spins of a
 /// non-spherical debris therefore often lie on these directions — for an axisymmetric one on the
-/// whole transverse plane, for a triaxial one on six points — a set of measure zero that a
-/// space-filling sample never hits and a polish from a nearby point leaves. The search adds,
-/// for each of its best points, the same point with the spin direction projected onto each
-/// eigenspace of the debris inertia, and polishes along the best of them.
+/// whole transverse plane or the axis, for a triaxial one on its three axes (either sense) — a
+/// set of measure zero that a space-filling sample never hits and a polish from a nearby point
+/// leaves. The search screens its sample again with the spin direction projected onto each
+/// eigenspace of the debris inertia, adds the projections of its best points, and polishes along
+/// the best of them.
 #include <optional>
 #include <vector>
 
