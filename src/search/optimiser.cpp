@@ -363,6 +363,17 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
     for (Evaluation& e : run.evaluations) result.history.push_back(std::move(e));
   }
 
+  // One local polish (settings' local algorithm and budget) of `run` from x0; its stop reason.
+  auto run_polish = [&](Run& run, const std::vector<double>& x0) {
+    nlopt::opt local(LocalAlgorithm(s.local_algorithm, static_cast<unsigned>(n)),
+                     static_cast<unsigned>(n));
+    Configure(local, box, s, s.local_evaluations);
+    std::vector<double> step(n);
+    for (std::size_t k = 0; k < n; ++k) step[k] = kPolishStep * (box.upper[k] - box.lower[k]);
+    local.set_initial_step(step);
+    return RunNlopt(local, run, x0);
+  };
+
   // The best `count` distinct points of the history (not failed), best first.
   auto best_distinct = [&](int count) {
     std::vector<const Evaluation*> order;
@@ -419,14 +430,8 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
     if (best != nullptr) {
       Run run = make_run(Phase::kDerived, 1);
       run.projection = &options.projections[best->second];
-      nlopt::opt local(LocalAlgorithm(s.local_algorithm, static_cast<unsigned>(n)),
-                       static_cast<unsigned>(n));
-      Configure(local, box, s, s.local_evaluations);
-      std::vector<double> step(n);
-      for (std::size_t k = 0; k < n; ++k) step[k] = kPolishStep * (box.upper[k] - box.lower[k]);
-      local.set_initial_step(step);
       const std::vector<double> x0 = result.history[best->first].x;
-      reasons.push_back("derived polish " + s.local_algorithm + ": " + RunNlopt(local, run, x0));
+      reasons.push_back("derived polish " + s.local_algorithm + ": " + run_polish(run, x0));
       stopped = run.stop_requested;
       for (Evaluation& e : run.evaluations) result.history.push_back(std::move(e));
     }
@@ -444,13 +449,7 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
     for (long i = 0; i < static_cast<long>(starts.size()); ++i) {
       runs[i] = make_run(Phase::kLocal, static_cast<int>(i));
       try {
-        nlopt::opt local(LocalAlgorithm(s.local_algorithm, static_cast<unsigned>(n)),
-                         static_cast<unsigned>(n));
-        Configure(local, box, s, s.local_evaluations);
-        std::vector<double> step(n);
-        for (std::size_t k = 0; k < n; ++k) step[k] = kPolishStep * (box.upper[k] - box.lower[k]);
-        local.set_initial_step(step);
-        local_reasons[i] = RunNlopt(local, runs[i], starts[i]);
+        local_reasons[i] = run_polish(runs[i], starts[i]);
       } catch (...) {
         errors[i] = std::current_exception();
       }
