@@ -17,20 +17,16 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TumbledockHelpers)
 include(TumbledockDependencies)
 
-# Lowest layer first: a folder may only link folders above it in this list.
-add_subdirectory(src/core)
-add_subdirectory(src/math)
-add_subdirectory(src/riccati)
-add_subdirectory(src/dynamics)
-add_subdirectory(src/control)
-add_subdirectory(src/sim)
-add_subdirectory(src/analysis)
-add_subdirectory(src/boundary)
-add_subdirectory(src/study)
-add_subdirectory(src/search)
-add_subdirectory(src/report)
-add_subdirectory(src/feasibility)
-add_subdirectory(src/cli)
+# The layers of src/, lowest first (docs/architecture.md). A folder may include and link only
+# folders before it in this list; tests/architecture checks every #include against it.
+set(TUMBLEDOCK_LAYERS
+  core math riccati dynamics control sim
+  scenario engine
+  analysis search boundary feasibility
+  schema study report app cli)
+foreach(layer IN LISTS TUMBLEDOCK_LAYERS)
+  add_subdirectory(src/${layer})
+endforeach()
 
 if(TUMBLEDOCK_BUILD_TESTS)
   enable_testing()

@@ -36,10 +36,10 @@ void BM_NominalDockingRun600s(benchmark::State& state) {
   study::Study s = NominalStudy();
   s.simulation.control.sdre.warm_start = state.range(0) != 0;
   const dynamics::Plant plant(s.simulation.plant);
-  const dynamics::PlantState initial = study::InitialPlantState(s.simulation, plant);
+  const dynamics::PlantState initial = scenario::InitialPlantState(s.simulation, plant);
   for (auto _ : state) {
     // A fresh law per run, as campaigns do (it carries the previous step's P).
-    const sim::ControlLaw law = study::MakeControlLaw(s.simulation, plant);
+    const sim::ControlLaw law = scenario::MakeControlLaw(s.simulation, plant);
     const sim::RunMetrics m = sim::Simulate(plant, initial, law, s.simulation.settings);
     benchmark::DoNotOptimize(m.peak_wheel_momentum);
     state.counters["control_steps"] = m.control_steps;
@@ -87,8 +87,8 @@ const NominalSet& NominalInstances() {
       P_1 = riccati::SolveCare<12, 6>(model.A, B, v.Q, v.R).P;
       ++solved;
     };
-    sim::Simulate(plant, study::InitialPlantState(s.simulation, plant),
-                  study::MakeControlLaw(s.simulation, plant), s.simulation.settings, observer);
+    sim::Simulate(plant, scenario::InitialPlantState(s.simulation, plant),
+                  scenario::MakeControlLaw(s.simulation, plant), s.simulation.settings, observer);
     return v;
   }();
   return set;

@@ -1,7 +1,6 @@
 #include "analysis/campaign.h"
 
 #include <fcntl.h>
-#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "engine/batch.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
 #include "core/error.h"
@@ -313,13 +313,30 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   const long n_todo = static_cast<long>(todo.size());
   const int threads = std::max(1, options.threads);
 
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long k = 0; k < n_todo; ++k) {
-    if (stop.load()) continue;
+  // One slot per case to run; the journal, progress and the stop rule follow each finished case
+  // (serialised by the engine). Every failure of a case becomes its record, so none escapes.
+  std::vector<CaseRecord> finished(static_cast<std::size_t>(n_todo));
+  engine::BatchOptions batch;
+  batch.threads = threads;
+  batch.cancel = &stop;
+  batch.on_finished = [&](long k) {
+    if (stop.load()) return;
+    try {
+      CaseRecord& record = finished[static_cast<std::size_t>(k)];
+      journal.Append(record.line);
+      progress.Finished(record);
+      records.push_back(std::move(record));
+      ++ran;
+      if (options.stop_after >= 0 && ran >= options.stop_after) stop.store(true);
+    } catch (...) {
+      journal_error = std::current_exception();
+      stop.store(true);
+    }
+  };
+  engine::RunBatch(n_todo, [&](long k) {
     CaseParameters parameters;
     parameters.index = todo[static_cast<std::size_t>(k)];
-    CaseRecord record;
-    // Nothing may escape the parallel region: every failure of a case becomes its record.
+    CaseRecord& record = finished[static_cast<std::size_t>(k)];
     try {
       parameters = sampler.Case(parameters.index);
       record = MakeRecord(parameters, run_case(parameters));
@@ -328,22 +345,7 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
     } catch (...) {
       record = MakeErrorRecord(parameters, "unknown exception");
     }
-#pragma omp critical(tumbledock_campaign_journal)
-    {
-      if (!stop.load()) {
-        try {
-          journal.Append(record.line);
-          progress.Finished(record);
-          records.push_back(std::move(record));
-          ++ran;
-          if (options.stop_after >= 0 && ran >= options.stop_after) stop.store(true);
-        } catch (...) {
-          journal_error = std::current_exception();
-          stop.store(true);
-        }
-      }
-    }
-  }
+  }, batch);
   progress.End();
   if (journal_error) std::rethrow_exception(journal_error);
 

@@ -34,15 +34,12 @@
 #include <vector>
 
 #include "analysis/sampling.h"
-#include "sim/simulation.h"
+#include "scenario/case_parameters.h"
 
 namespace tumbledock::analysis {
 
 /// What a case function returns: the run's metrics and the wheel envelope it ran with.
-struct CaseOutcome {
-  sim::RunMetrics metrics;
-  std::optional<double> wheel_momentum_limit;  ///< H_max of the case [N·m·s]; none: unlimited
-};
+using scenario::CaseOutcome;
 /// Runs one case. Called concurrently from several threads: it must not share mutable state.
 using CaseFunction = std::function<CaseOutcome(const CaseParameters&)>;
 

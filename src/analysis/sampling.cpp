@@ -66,13 +66,6 @@ int ParameterDistribution::Dimensions() const {
   return 0;
 }
 
-const std::vector<double>* CaseParameters::Find(const std::string& name) const {
-  for (const NamedValue& v : values) {
-    if (v.name == name) return &v.value;
-  }
-  return nullptr;
-}
-
 double PhiloxUniform(std::uint64_t seed, std::uint64_t a, std::uint32_t b, std::uint32_t c) {
   using Philox = r123::Philox4x32;
   const Philox::key_type key = {{static_cast<std::uint32_t>(seed),

@@ -23,10 +23,12 @@
 /// A sweep is a full grid over one to three scalar parameters; case i is the multi-index of i
 /// with the last axis varying fastest.
 ///
-/// No spacecraft words here: a parameter is a name and a value vector; study/ gives them meaning.
+/// No spacecraft words here: a parameter is a name and a value vector; scenario/ gives them meaning.
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "scenario/case_parameters.h"
 
 namespace tumbledock::analysis {
 
@@ -69,18 +71,9 @@ struct CampaignDesign {
   std::vector<GridAxis> grid;                     ///< sweep (1 to 3 axes)
 };
 
-/// A parameter's value in one case.
-struct NamedValue {
-  std::string name;
-  std::vector<double> value;
-};
-
-struct CaseParameters {
-  long index = 0;
-  std::vector<NamedValue> values;  ///< in the design's parameter (or axis) order
-  /// The value of `name`, or nullptr when the case does not vary it.
-  const std::vector<double>* Find(const std::string& name) const;
-};
+/// A case's parameter values (scenario/case_parameters.h is their one home).
+using scenario::CaseParameters;
+using scenario::NamedValue;
 
 /// Philox4x32-10 uniform in [0, 1) with 53 random bits, for (seed, counter words a, b, c).
 double PhiloxUniform(std::uint64_t seed, std::uint64_t a, std::uint32_t b, std::uint32_t c);

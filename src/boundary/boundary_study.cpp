@@ -8,12 +8,22 @@
 #include <mutex>
 
 #include "analysis/sampling.h"
-#include "boundary/parallel_points.h"
 #include "boundary/point_search.h"
+#include "engine/batch.h"
 #include "core/constants.h"
 
 namespace tumbledock::boundary {
 namespace {
+
+/// Runs independent point tasks on the engine; per task "" or the exception's message (the
+/// point or case then records it as its error).
+std::vector<std::string> RunTasks(long n, int threads, const std::function<void(long)>& task) {
+  engine::BatchOptions options;
+  options.threads = threads;
+  std::vector<std::string> errors;
+  for (const engine::EvaluationStatus& s : engine::RunBatch(n, task, options)) errors.push_back(s.message);
+  return errors;
+}
 
 /// Philox stream of the verification coordinates (distinct from every campaign stream).
 constexpr std::uint32_t kVerificationStream = 0x76e1f1u;
@@ -42,7 +52,7 @@ namespace {
 /// rounds repeat them for the points a verification added.
 class Runner {
  public:
-  Runner(const study::Study& s, const BoundaryOptions& options, BoundaryRun* run)
+  Runner(const BoundaryJob& s, const BoundaryOptions& options, BoundaryRun* run)
       : s_(s), b_(s.boundary), options_(options), run_(*run),
         start_(std::chrono::steady_clock::now()) {}
 
@@ -279,8 +289,8 @@ class Runner {
     return t;
   }
 
-  const study::Study& s_;
-  const study::BoundarySpec& b_;
+  const BoundaryJob& s_;
+  const boundary::BoundarySpec& b_;
   const BoundaryOptions& options_;
   BoundaryRun& run_;
   std::chrono::steady_clock::time_point start_;
@@ -294,8 +304,8 @@ double VerificationRound::CorrectFraction() const {
                  : std::numeric_limits<double>::quiet_NaN();
 }
 
-BoundaryRun RunBoundaryStudy(const study::Study& s, const BoundaryOptions& options) {
-  const study::BoundarySpec& b = s.boundary;
+BoundaryRun RunBoundaryStudy(const BoundaryJob& s, const BoundaryOptions& options) {
+  const boundary::BoundarySpec& b = s.boundary;
   BoundaryRun run;
   run.physical_bound_deg_s =
       b.wheel_momentum_max / s.boundary.SurfaceModel(s.simulation).chaser_inertia * kRadToDeg;

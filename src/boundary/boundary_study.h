@@ -43,7 +43,7 @@
 
 #include "boundary/root_finder.h"
 #include "boundary/surface_fit.h"
-#include "study/study.h"
+#include "boundary/boundary_settings.h"
 
 namespace tumbledock::boundary {
 
@@ -139,30 +139,19 @@ struct BoundaryOptions {
 };
 
 /// Runs the study (kind boundary). Throws only for bugs; numerical outcomes are statuses.
-BoundaryRun RunBoundaryStudy(const study::Study& study, const BoundaryOptions& options);
+BoundaryRun RunBoundaryStudy(const BoundaryJob& job, const BoundaryOptions& options);
 
 /// The worst case at spin ω [deg/s] for coordinates z by the study's inner search, evaluating the
 /// points `warm` (search coordinates) first (one evaluation of f; single-threaded).
-SpinEvaluation WorstCaseAtSpin(const study::Study& study, const std::vector<double>& z,
+SpinEvaluation WorstCaseAtSpin(const BoundaryJob& job, const std::vector<double>& z,
                                double spin_deg_s, const std::vector<std::vector<double>>& warm = {});
 
 /// The independent search at spin ω for coordinates z (see above): the points `warm` first, then
 /// verification.independent_samples shifted-Sobol points keyed by `seed`, then independent_polishes
 /// BOBYQA polishes; it stops at its first saturating run. Single-threaded.
-SpinEvaluation IndependentWorstCaseAtSpin(const study::Study& study, const std::vector<double>& z,
+SpinEvaluation IndependentWorstCaseAtSpin(const BoundaryJob& job, const std::vector<double>& z,
                                           double spin_deg_s,
                                           const std::vector<std::vector<double>>& warm,
                                           std::uint64_t seed);
-
-/// The `result` object of report.json (schemas/report.schema.json, boundary_result).
-nlohmann::json BoundaryResultJson(const study::Study& study, const BoundaryRun& run,
-                                  const nlohmann::json& files);
-
-/// Writes the figures' data and gnuplot script into `directory` and runs gnuplot: boundary
-/// points with the fitted surface (slices; a contour map for two or more coordinates) and the
-/// physical bound, and the acceptable area in the (spin, coordinate) plane of each coordinate
-/// (paper Fig. 9). Returns the PNGs written; `warning` receives gnuplot's complaint.
-std::vector<std::string> PlotBoundary(const std::string& directory, const study::Study& study,
-                                      const BoundaryRun& run, std::string* warning);
 
 }  // namespace tumbledock::boundary

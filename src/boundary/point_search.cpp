@@ -16,8 +16,8 @@ constexpr std::uint64_t kCheckStream = 0xC4EC;
 /// the counterexample); the bracketing extends it downward when needed.
 constexpr double kCorrectionLowerFraction = 0.8;
 
-search::WorstCaseSettings InnerSettings(const study::Study& s) {
-  const study::BoundarySpec& b = s.boundary;
+search::WorstCaseSettings InnerSettings(const BoundaryJob& s) {
+  const boundary::BoundarySpec& b = s.boundary;
   search::WorstCaseSettings ws;
   ws.optimiser = s.search.optimiser;
   ws.optimiser.random_comparison = false;  // the boundary needs the worst case, not a benchmark
@@ -27,15 +27,15 @@ search::WorstCaseSettings InnerSettings(const study::Study& s) {
   return ws;
 }
 
-study::UncertainSet SetAt(const study::Study& s, const std::vector<double>& z, double spin_deg_s) {
-  const study::BoundarySpec& b = s.boundary;
-  study::UncertainSet set = s.search.uncertain;
+search::UncertainSet SetAt(const BoundaryJob& s, const std::vector<double>& z, double spin_deg_s) {
+  const boundary::BoundarySpec& b = s.boundary;
+  search::UncertainSet set = s.search.uncertain;
   for (std::size_t j = 0; j < b.coordinates.size(); ++j) set.Fix(b.coordinates[j].name, {z[j]});
   set.Fix("debris_spin_deg_s", {spin_deg_s});
   return set;
 }
 
-SpinEvaluation Summarise(const study::Study& s, double spin_deg_s, const search::WorstCaseResult& w) {
+SpinEvaluation Summarise(const BoundaryJob& s, double spin_deg_s, const search::WorstCaseResult& w) {
   SpinEvaluation e;
   e.spin_deg_s = spin_deg_s;
   e.worst_peak = w.peak_demanded_wheel_momentum;
@@ -72,19 +72,19 @@ std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
   return z ^ (z >> 31);
 }
 
-SpinEvaluation WorstCaseAtSpin(const study::Study& s, const std::vector<double>& z,
+SpinEvaluation WorstCaseAtSpin(const BoundaryJob& s, const std::vector<double>& z,
                                double spin_deg_s, const std::vector<std::vector<double>>& warm) {
   search::WorstCaseSettings ws = InnerSettings(s);
   ws.warm_starts = warm;
-  const study::UncertainSet set = SetAt(s, z, spin_deg_s);
+  const search::UncertainSet set = SetAt(s, z, spin_deg_s);
   return Summarise(s, spin_deg_s, search::FindWorstCase(s.simulation, set, ws, s.seed, 1));
 }
 
-SpinEvaluation IndependentWorstCaseAtSpin(const study::Study& s, const std::vector<double>& z,
+SpinEvaluation IndependentWorstCaseAtSpin(const BoundaryJob& s, const std::vector<double>& z,
                                           double spin_deg_s,
                                           const std::vector<std::vector<double>>& warm,
                                           std::uint64_t seed) {
-  const study::BoundaryVerificationSpec& v = s.boundary.verification;
+  const boundary::BoundaryVerificationSpec& v = s.boundary.verification;
   search::WorstCaseSettings ws = InnerSettings(s);
   ws.stop_at_first_saturation = true;  // one saturating member is the whole answer
   ws.warm_starts = warm;
@@ -94,11 +94,11 @@ SpinEvaluation IndependentWorstCaseAtSpin(const study::Study& s, const std::vect
   ws.optimiser.local_algorithm = v.independent_polishes > 0 ? "BOBYQA" : "none";
   ws.optimiser.local_starts = v.independent_polishes;
   ws.optimiser.local_evaluations = v.independent_polish_evaluations;
-  const study::UncertainSet set = SetAt(s, z, spin_deg_s);
+  const search::UncertainSet set = SetAt(s, z, spin_deg_s);
   return Summarise(s, spin_deg_s, search::FindWorstCase(s.simulation, set, ws, seed, 1));
 }
 
-void SearchRoot(const study::Study& s, const RootSettings& settings,
+void SearchRoot(const BoundaryJob& s, const RootSettings& settings,
                 const std::vector<std::vector<double>>& extra_warm, BoundaryPoint* p) {
   const double H_max = s.boundary.wheel_momentum_max;
   p->root = FindSignChange(
@@ -119,9 +119,9 @@ void SearchRoot(const study::Study& s, const RootSettings& settings,
       settings);
 }
 
-void CheckAndCorrect(const study::Study& s, const std::vector<std::vector<double>>& neighbour_worst,
+void CheckAndCorrect(const BoundaryJob& s, const std::vector<std::vector<double>>& neighbour_worst,
                      std::uint64_t seed, BoundaryPoint* p) {
-  const study::BoundarySpec& b = s.boundary;
+  const boundary::BoundarySpec& b = s.boundary;
   std::vector<std::vector<double>> counterexamples;
   for (int round = 0; p->HasRoot(); ++round) {
     PointCheck c;
@@ -161,7 +161,7 @@ std::vector<double> WorstPointNearRoot(const BoundaryPoint& p) {
   return best != nullptr ? best->worst_x : std::vector<double>{};
 }
 
-std::vector<long> Neighbours(const study::BoundarySpec& b, const std::vector<BoundaryPoint>& points,
+std::vector<long> Neighbours(const boundary::BoundarySpec& b, const std::vector<BoundaryPoint>& points,
                              const std::vector<double>& zi, long exclude) {
   const std::size_t D = b.coordinates.size();
   std::vector<std::pair<double, long>> by_distance;
@@ -182,7 +182,7 @@ std::vector<long> Neighbours(const study::BoundarySpec& b, const std::vector<Bou
   return out;
 }
 
-std::vector<std::vector<double>> NeighbourWorstPoints(const study::BoundarySpec& b,
+std::vector<std::vector<double>> NeighbourWorstPoints(const boundary::BoundarySpec& b,
                                                       const std::vector<BoundaryPoint>& points,
                                                       const std::vector<double>& z, long exclude) {
   std::vector<std::vector<double>> out;

@@ -2,7 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "cli/commands.h"
+#include "app/commands.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -11,11 +11,11 @@ int main(int argc, char** argv) {
                "boundaries and wheel sizing"};
   app.require_subcommand(1);
 
-  cli::RunOptions run;
+  app::RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a study and write report.json (and more) "
                                                 "into the output folder");
   run_cmd->add_option("study", run.study_path,
-                      std::string("Study file (default: ") + cli::kDefaultStudy + ")");
+                      std::string("Study file (default: ") + app::kDefaultStudy + ")");
   run_cmd->add_option("--out", run.out_dir, "Output folder (default: reports/<study name>)");
   run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
                       "Campaigns, for tests: stop after this many new cases")
       ->check(CLI::NonNegativeNumber);
 
-  cli::RerunOptions rerun;
+  app::RerunOptions rerun;
   CLI::App* rerun_cmd = app.add_subcommand(
       "rerun", "Reproduce one case of a campaign with its trajectory and figures");
   rerun_cmd->add_option("dir", rerun.campaign_dir, "The campaign's output folder")->required();
@@ -54,20 +54,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // CLI11's own exit codes (105, 106, ...) become ours: 0 for --help, 2 for bad usage.
     app.exit(e);
-    return e.get_exit_code() == 0 ? cli::kExitSuccess : cli::kExitInvalidInput;
+    return e.get_exit_code() == 0 ? app::kExitSuccess : app::kExitInvalidInput;
   }
 
   try {
-    if (*run_cmd) return cli::Run(run);
-    if (*rerun_cmd) return cli::Rerun(rerun);
-    if (*validate_cmd) return cli::Validate(validate_path, print_resolved);
-    if (*report_cmd) return cli::Report(report_dir, report_quiet);
+    if (*run_cmd) return app::Run(run);
+    if (*rerun_cmd) return app::Rerun(rerun);
+    if (*validate_cmd) return app::Validate(validate_path, print_resolved);
+    if (*report_cmd) return app::Report(report_dir, report_quiet);
   } catch (const ConfigError& e) {
     std::cerr << "error: invalid input\n" << e.what() << "\n";
-    return cli::kExitInvalidInput;
+    return app::kExitInvalidInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return cli::kExitFailure;
+    return app::kExitFailure;
   }
-  return cli::kExitFailure;
+  return app::kExitFailure;
 }

@@ -1,14 +1,14 @@
 #include "feasibility/wheel_verification.h"
 
-#include "study/campaign_spec.h"
+#include "scenario/case_parameters.h"
 
 namespace tumbledock::feasibility {
 namespace {
 
 using nlohmann::json;
 
-analysis::CaseParameters NamedParameters(const json& parameters) {
-  analysis::CaseParameters c;
+scenario::CaseParameters NamedParameters(const json& parameters) {
+  scenario::CaseParameters c;
   if (!parameters.is_object()) return c;
   for (const auto& [name, value] : parameters.items()) {
     if (value.is_number()) {
@@ -35,14 +35,14 @@ json WheelVerification::ToJson() const {
               {"why_not", why_not}};
 }
 
-WheelVerification VerifyWheel(const study::SimulationSpec& base, const json& parameters,
+WheelVerification VerifyWheel(const scenario::SimulationSpec& base, const json& parameters,
                               double wheel_momentum, std::optional<double> wheel_torque,
                               bool assumed_misalignment_follows_true) {
-  study::SimulationSpec spec = study::ApplyCaseParameters(base, NamedParameters(parameters),
+  scenario::SimulationSpec spec = scenario::ApplyCaseParameters(base, NamedParameters(parameters),
                                                           assumed_misalignment_follows_true);
   spec.plant.limits.wheel_momentum = wheel_momentum;
   if (wheel_torque) spec.plant.limits.wheel_torque = *wheel_torque;
-  const sim::RunMetrics m = study::RunCase(spec).metrics;
+  const sim::RunMetrics m = scenario::RunCase(spec).metrics;
   WheelVerification v;
   v.status = sim::ToString(m.status);
   v.captured = m.captured;

@@ -1,14 +1,14 @@
 #pragma once
 /// Verification of the feasibility study's recommended wheel (feasibility/wheel_recommendation.h):
 /// the worst captured case (its named parameters applied to the study's simulation with
-/// study::ApplyCaseParameters, as its part applied them) re-simulated with the recommended wheel
+/// scenario::ApplyCaseParameters, as its part applied them) re-simulated with the recommended wheel
 /// — H_max = H_rec (the study's envelope shape), wheel torque limit = τ_rec — and the study's
 /// other limits kept (thrust per axis). Verified = captures, never touches the envelope, and no
 /// numerical failure.
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "study/simulation_spec.h"
+#include "scenario/simulation_spec.h"
 
 namespace tumbledock::feasibility {
 
@@ -26,7 +26,7 @@ struct WheelVerification {
 };
 
 /// `parameters` as a campaign record or search point names them ("base": the base value).
-WheelVerification VerifyWheel(const study::SimulationSpec& base, const nlohmann::json& parameters,
+WheelVerification VerifyWheel(const scenario::SimulationSpec& base, const nlohmann::json& parameters,
                               double wheel_momentum, std::optional<double> wheel_torque,
                               bool assumed_misalignment_follows_true);
 

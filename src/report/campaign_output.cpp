@@ -17,7 +17,7 @@ using nlohmann::json;
 
 /// The value of component `k` of parameter `name` in a record (NaN when absent).
 double Component(const analysis::CaseRecord& r, const std::string& name, std::size_t k) {
-  for (const analysis::NamedValue& v : r.parameters) {
+  for (const scenario::NamedValue& v : r.parameters) {
     if (v.name == name && k < v.value.size()) return v.value[k];
   }
   return std::numeric_limits<double>::quiet_NaN();
@@ -161,7 +161,7 @@ json CampaignResultJson(const analysis::CampaignDesign& design, const analysis::
     json curve = json::array();
     for (const analysis::CaseRecord& r : run.records) {
       json point = json::object();
-      for (const analysis::NamedValue& v : r.parameters) point[v.name] = v.value.at(0);
+      for (const scenario::NamedValue& v : r.parameters) point[v.name] = v.value.at(0);
       point["peak_wheel_momentum"] = r.has_metrics ? json(r.peak_wheel_momentum) : json(nullptr);
       point["status"] = r.status;
       point["feasible"] = r.Feasible();

@@ -10,8 +10,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "study/json_io.h"
-#include "study/schema_validation.h"
+#include "schema/json_io.h"
+#include "schema/schema_validation.h"
 
 namespace tumbledock::report {
 namespace {
@@ -407,8 +407,8 @@ void WriteHtmlReport(const std::string& directory) {
     throw ConfigError(directory, "",
                       "not a run folder: " + path + " does not exist (run a study into it first)");
   }
-  const json report = study::ReadJsonFile(path);
-  std::vector<ConfigIssue> issues = study::ValidateWithSchema(report, study::ReportSchema(), path);
+  const json report = schema::ReadJsonFile(path);
+  std::vector<ConfigIssue> issues = schema::ValidateWithSchema(report, schema::ReportSchema(), path);
   if (!issues.empty()) throw ConfigError(std::move(issues));
   WriteFileAtomically((fs::path(directory) / kHtmlReportFile).string(),
                       RenderHtmlReport(report, directory));

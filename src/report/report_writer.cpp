@@ -4,7 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "study/schema_validation.h"
+#include "schema/schema_validation.h"
 
 namespace tumbledock::report {
 
@@ -17,7 +17,7 @@ void WriteReport(const std::string& directory, const std::string& kind,
                               {"result", result}};
   const std::string path = (std::filesystem::path(directory) / "report.json").string();
   const std::vector<ConfigIssue> issues =
-      study::ValidateWithSchema(report, study::ReportSchema(), path);
+      schema::ValidateWithSchema(report, schema::ReportSchema(), path);
   TUMBLEDOCK_CHECK(issues.empty(), "report violates schemas/report.schema.json: " +
                                        FormatIssues(issues));
   WriteFileAtomically(path, report.dump(2) + "\n");

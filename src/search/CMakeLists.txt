@@ -1,6 +1,7 @@
 # search: NLopt worst-case search over an uncertain set, the R design (min–max) and the wheel
-# sizing (issue 5). Above study/ (it maps points onto studies' simulation specs), below cli/.
+# sizing (issue 5); its settings (search_settings.h) are plain structs study/ binds to JSON.
 tumbledock_add_library(search
-  SOURCES optimiser.cpp worst_case.cpp principal_spin.cpp worst_case_check.cpp design.cpp sizing.cpp
-  DEPS tumbledock::study tumbledock::analysis tumbledock::sim nlohmann_json::nlohmann_json
-  PRIVATE_DEPS NLopt::nlopt OpenMP::OpenMP_CXX)
+  SOURCES search_settings.cpp optimiser.cpp worst_case.cpp principal_spin.cpp worst_case_check.cpp
+          design.cpp sizing.cpp
+  DEPS tumbledock::analysis tumbledock::engine tumbledock::scenario nlohmann_json::nlohmann_json
+  PRIVATE_DEPS NLopt::nlopt)

@@ -15,8 +15,8 @@ UncertainSet WithR(const UncertainSet& set, double R_wheel, double R_thrust) {
 
 }  // namespace
 
-DesignResult OptimiseDesign(const study::SimulationSpec& base, const UncertainSet& set,
-                            const study::DesignSpec& design, const WorstCaseSettings& inner,
+DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const UncertainSet& set,
+                            const search::DesignSpec& design, const WorstCaseSettings& inner,
                             std::uint64_t seed, int threads, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   DesignResult result;

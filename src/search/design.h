@@ -35,8 +35,8 @@ struct DesignResult {
 };
 
 /// `progress` receives every inner evaluation with detail.design = {R_wheel, R_thrust}.
-DesignResult OptimiseDesign(const study::SimulationSpec& base, const UncertainSet& set,
-                            const study::DesignSpec& design, const WorstCaseSettings& inner,
+DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const UncertainSet& set,
+                            const search::DesignSpec& design, const WorstCaseSettings& inner,
                             std::uint64_t seed, int threads, const Progress& progress = {});
 
 }  // namespace tumbledock::search

@@ -1,6 +1,5 @@
 #include "search/optimiser.h"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <atomic>
@@ -12,6 +11,7 @@
 #include <stdexcept>
 
 #include "analysis/sampling.h"
+#include "engine/batch.h"
 
 namespace tumbledock::search {
 namespace {
@@ -221,7 +221,8 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
   const OptimiserSettings& s = options.settings;
   const nlopt::algorithm global = GlobalAlgorithm(s.algorithm);
   const bool polish = s.local_algorithm != "none" && s.local_evaluations > 0 && s.local_starts > 0;
-  const int threads = std::max(1, options.threads);
+  engine::BatchOptions batch;
+  batch.threads = std::max(1, options.threads);
   std::mutex observer_mutex;
   auto make_run = [&](Phase phase, int start) {
     Run r;
@@ -243,19 +244,10 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
 
   // Warm starts (a previous worst point): evaluated first, in parallel, in their order.
   std::vector<Run> warm(options.warm_starts.size());
-  std::vector<std::exception_ptr> warm_errors(warm.size());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (warm.size() > 1)
-  for (long i = 0; i < static_cast<long>(warm.size()); ++i) {
-    warm[i] = make_run(Phase::kWarmStart, static_cast<int>(i));
-    try {
-      EvaluateAt(warm[i], clamp(options.warm_starts[i]));
-    } catch (...) {
-      warm_errors[i] = std::current_exception();
-    }
-  }
-  for (const std::exception_ptr& e : warm_errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  for (std::size_t i = 0; i < warm.size(); ++i) warm[i] = make_run(Phase::kWarmStart, static_cast<int>(i));
+  engine::RethrowFirstFailure(engine::RunBatch(
+      static_cast<long>(warm.size()),
+      [&](long i) { EvaluateAt(warm[i], clamp(options.warm_starts[i])); }, batch));
   bool stopped = false;
   for (const Evaluation& e : options.prior) {
     result.history.push_back(e);
@@ -276,17 +268,14 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
   std::vector<std::pair<std::size_t, std::size_t>> derived_by;
   auto screen = [&](Phase phase, bool project, const std::string& name) {
     std::vector<Run> runs(static_cast<std::size_t>(s.screening));
-    std::vector<std::exception_ptr> errors(runs.size());
+    for (Run& r : runs) r = make_run(phase, 0);
     std::vector<std::size_t> used(runs.size(), 0);  // projection of each derived point
     // The first point (in index order) whose evaluation asks to stop: points after it are
     // skipped, or dropped if a thread had already taken them, so the phase keeps exactly the
     // points a one-thread run evaluates.
     std::atomic<long> first_stop{s.screening};
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (long i = 0; i < s.screening; ++i) {
-      runs[i] = make_run(phase, 0);
-      if (i > first_stop.load()) continue;
-      try {
+    const std::vector<engine::EvaluationStatus> statuses = engine::RunBatch(s.screening, [&](long i) {
+        if (i > first_stop.load()) return;
         const std::vector<double> u =
             analysis::ShiftedSobolPoint(options.seed, kScreeningStream, i, static_cast<int>(n));
         std::vector<double> x(n);
@@ -298,7 +287,7 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
             used[static_cast<std::size_t>(i)] = (static_cast<std::size_t>(i) + k) % P;
             y = options.projections[used[static_cast<std::size_t>(i)]](x);
           }
-          if (!y || y->size() != n) continue;
+          if (!y || y->size() != n) return;
           x = clamp(*y);
         }
         EvaluateAt(runs[i], x);
@@ -307,14 +296,9 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
           while (i < seen && !first_stop.compare_exchange_weak(seen, i)) {
           }
         }
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
+      }, batch);
     const long kept = std::min(first_stop.load() + 1, s.screening);
-    for (long i = 0; i < kept; ++i) {
-      if (errors[i]) std::rethrow_exception(errors[i]);
-    }
+    engine::RethrowFirstFailure(statuses, kept);
     long evaluated = 0;
     for (long i = 0; i < kept; ++i) {
       for (Evaluation& e : runs[i].evaluations) {
@@ -441,22 +425,13 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
   if (polish && !stopped) {
     const std::vector<std::vector<double>> starts = best_distinct(s.local_starts);
     std::vector<Run> runs(starts.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) runs[i] = make_run(Phase::kLocal, static_cast<int>(i));
     std::vector<std::string> local_reasons(starts.size());
-    std::vector<std::exception_ptr> errors(starts.size());
-// One start: no parallel region, so an objective that parallelises itself (design's inner
-    // search) keeps its threads.
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (starts.size() > 1)
-    for (long i = 0; i < static_cast<long>(starts.size()); ++i) {
-      runs[i] = make_run(Phase::kLocal, static_cast<int>(i));
-      try {
-        local_reasons[i] = run_polish(runs[i], starts[i]);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-    for (const std::exception_ptr& e : errors) {
-      if (e) std::rethrow_exception(e);
-    }
+    // One start runs inline (engine/batch.h), so an objective that parallelises itself (design's
+    // inner search) keeps the threads.
+    engine::RethrowFirstFailure(engine::RunBatch(
+        static_cast<long>(starts.size()),
+        [&](long i) { local_reasons[i] = run_polish(runs[i], starts[i]); }, batch));
     for (std::size_t i = 0; i < runs.size(); ++i) {
       reasons.push_back("polish " + std::to_string(i) + " " + s.local_algorithm + ": " +
                         local_reasons[i]);
@@ -482,11 +457,8 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
   if (s.random_comparison) {
     const long budget = result.evaluations;
     std::vector<Run> runs(static_cast<std::size_t>(budget));
-    std::vector<std::exception_ptr> errors(runs.size());
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (long i = 0; i < budget; ++i) {
-      runs[i] = make_run(Phase::kRandom, 0);
-      try {
+    for (Run& r : runs) r = make_run(Phase::kRandom, 0);
+    engine::RethrowFirstFailure(engine::RunBatch(budget, [&](long i) {
         std::vector<double> x(n);
         for (std::size_t k = 0; k < n; ++k) {
           const double u = analysis::PhiloxUniform(options.seed, static_cast<std::uint64_t>(i),
@@ -494,13 +466,7 @@ OptimiseResult Optimise(const Objective& objective, const Box& box, const Optimi
           x[k] = box.lower[k] + u * (box.upper[k] - box.lower[k]);
         }
         EvaluateAt(runs[i], x);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-    for (const std::exception_ptr& e : errors) {
-      if (e) std::rethrow_exception(e);
-    }
+      }, batch));
     for (long i = 0; i < budget; ++i) {
       Evaluation e = runs[i].evaluations.front();
       e.index = i;

@@ -24,11 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "study/search_spec.h"
+#include "search/search_settings.h"
 
 namespace tumbledock::search {
 
-using study::OptimiserSettings;
 
 /// What one objective evaluation returns. `value` is what is optimised; `detail` is copied into
 /// the evaluation's history record (status, metrics, parameters: anything the caller wants).

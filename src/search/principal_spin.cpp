@@ -43,13 +43,13 @@ std::optional<Vector3d> PrincipalDirection(const Matrix3d& inertia, const Vector
   return std::nullopt;
 }
 
-std::vector<OptimiseOptions::Projection> PrincipalSpinProjections(const study::SimulationSpec& base,
-                                                                  const study::UncertainSet& set) {
+std::vector<OptimiseOptions::Projection> PrincipalSpinProjections(const scenario::SimulationSpec& base,
+                                                                  const search::UncertainSet& set) {
   std::size_t offset = 0;
   bool searched = false;
-  for (const study::SearchParameter& p : set.parameters) {
+  for (const search::SearchParameter& p : set.parameters) {
     if (!p.Searched()) continue;
-    if (p.name == "debris_spin_direction" && p.shape == study::SearchShape::kDirection) {
+    if (p.name == "debris_spin_direction" && p.shape == search::SearchShape::kDirection) {
       searched = true;
       break;
     }

@@ -18,8 +18,8 @@
 
 #include "core/eigen_types.h"
 #include "search/optimiser.h"
-#include "study/search_spec.h"
-#include "study/simulation_spec.h"
+#include "search/search_settings.h"
+#include "scenario/simulation_spec.h"
 
 namespace tumbledock::search {
 
@@ -34,7 +34,7 @@ std::optional<Vector3d> PrincipalDirection(const Matrix3d& inertia, const Vector
 /// x ↦ x with its debris_spin_direction coordinates replaced by PrincipalDirection(I_D at x,
 /// spin direction at x, g) (the set may vary I_D). Empty when the set does not search the spin
 /// direction. The functions refer to `base` and `set`: valid while they are.
-std::vector<OptimiseOptions::Projection> PrincipalSpinProjections(const study::SimulationSpec& base,
-                                                                  const study::UncertainSet& set);
+std::vector<OptimiseOptions::Projection> PrincipalSpinProjections(const scenario::SimulationSpec& base,
+                                                                  const search::UncertainSet& set);
 
 }  // namespace tumbledock::search

@@ -4,13 +4,13 @@
 #include <cmath>
 
 #include "core/constants.h"
-#include "study/campaign_spec.h"
+#include "scenario/case_parameters.h"
 
 namespace tumbledock::search {
 namespace {
 
 /// The largest spin of a set [deg/s] (its upper bound, or the fixed value, or the base spin).
-double LargestSpin(const study::SimulationSpec& base, const UncertainSet& set) {
+double LargestSpin(const scenario::SimulationSpec& base, const UncertainSet& set) {
   const SearchParameter* p = set.Find("debris_spin_deg_s");
   if (p == nullptr) return base.initial.w_DI_D.norm() / kDegToRad;
   return p->Searched() ? p->upper[0] : p->fixed[0];
@@ -18,17 +18,17 @@ double LargestSpin(const study::SimulationSpec& base, const UncertainSet& set) {
 
 }  // namespace
 
-sim::RunMetrics SimulateWithWheel(const study::SimulationSpec& base, const UncertainSet& set,
+sim::RunMetrics SimulateWithWheel(const scenario::SimulationSpec& base, const UncertainSet& set,
                                   const std::vector<double>& x, double wheel_momentum,
                                   double wheel_torque, bool assumed_misalignment_follows_true) {
-  study::SimulationSpec spec = SpecAt(base, set, x, assumed_misalignment_follows_true);
+  scenario::SimulationSpec spec = SpecAt(base, set, x, assumed_misalignment_follows_true);
   spec.plant.limits.wheel_momentum = wheel_momentum;
   spec.plant.limits.wheel_torque = wheel_torque;
-  return study::RunCase(spec).metrics;
+  return scenario::RunCase(spec).metrics;
 }
 
-SizingResult SizeWheel(const study::SimulationSpec& base, const UncertainSet& set,
-                       const study::SizingSpec& sizing, const WorstCaseSettings& settings,
+SizingResult SizeWheel(const scenario::SimulationSpec& base, const UncertainSet& set,
+                       const search::SizingSpec& sizing, const WorstCaseSettings& settings,
                        std::uint64_t seed, int threads, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   SizingResult r;

@@ -44,12 +44,12 @@ struct SizingResult {
   double wall_time = 0.0;                   ///< [s]
 };
 
-SizingResult SizeWheel(const study::SimulationSpec& base, const UncertainSet& set,
-                       const study::SizingSpec& sizing, const WorstCaseSettings& settings,
+SizingResult SizeWheel(const scenario::SimulationSpec& base, const UncertainSet& set,
+                       const search::SizingSpec& sizing, const WorstCaseSettings& settings,
                        std::uint64_t seed, int threads, const Progress& progress = {});
 
 /// Re-simulates x with the wheel (H_max, torque) and the envelope on.
-sim::RunMetrics SimulateWithWheel(const study::SimulationSpec& base, const UncertainSet& set,
+sim::RunMetrics SimulateWithWheel(const scenario::SimulationSpec& base, const UncertainSet& set,
                                   const std::vector<double>& x, double wheel_momentum,
                                   double wheel_torque, bool assumed_misalignment_follows_true);
 

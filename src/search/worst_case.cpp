@@ -6,13 +6,13 @@
 #include <stdexcept>
 
 #include "search/principal_spin.h"
-#include "study/campaign_spec.h"
+#include "scenario/case_parameters.h"
 
 namespace tumbledock::search {
 namespace {
 
 using nlohmann::json;
-using study::SearchShape;
+using search::SearchShape;
 
 /// Below this norm, v ∈ [−1, 1]³ has no direction (the cube's centre): the base one is kept.
 constexpr double kDegenerateDirection = 1e-9;
@@ -40,13 +40,13 @@ PointOutcome FromJson(const json& j) {
   return p;
 }
 
-analysis::CaseParameters CaseAt(const UncertainSet& set, const std::vector<double>& x) {
+scenario::CaseParameters CaseAt(const UncertainSet& set, const std::vector<double>& x) {
   if (static_cast<int>(x.size()) != set.Dimensions()) {
     throw std::invalid_argument("a point of the uncertain set needs " +
                                 std::to_string(set.Dimensions()) + " coordinates, got " +
                                 std::to_string(x.size()));
   }
-  analysis::CaseParameters c;
+  scenario::CaseParameters c;
   std::size_t k = 0;
   for (const SearchParameter& p : set.parameters) {
     if (!p.Searched()) {
@@ -119,23 +119,23 @@ Box SearchBox(const UncertainSet& set) {
 }
 
 json ParametersAt(const UncertainSet& set, const std::vector<double>& x) {
-  const analysis::CaseParameters c = CaseAt(set, x);
+  const scenario::CaseParameters c = CaseAt(set, x);
   json j = json::object();
   for (const SearchParameter& p : set.parameters) j[p.name] = "base";  // degenerate direction
-  for (const analysis::NamedValue& v : c.values) {
+  for (const scenario::NamedValue& v : c.values) {
     j[v.name] = v.value.size() == 1 ? json(v.value[0]) : json(v.value);
   }
   return j;
 }
 
-study::SimulationSpec SpecAt(const study::SimulationSpec& base, const UncertainSet& set,
+scenario::SimulationSpec SpecAt(const scenario::SimulationSpec& base, const UncertainSet& set,
                              const std::vector<double>& x, bool assumed_misalignment_follows_true) {
-  return study::ApplyCaseParameters(base, CaseAt(set, x), assumed_misalignment_follows_true);
+  return scenario::ApplyCaseParameters(base, CaseAt(set, x), assumed_misalignment_follows_true);
 }
 
-PointOutcome EvaluatePoint(const study::SimulationSpec& base, const UncertainSet& set,
+PointOutcome EvaluatePoint(const scenario::SimulationSpec& base, const UncertainSet& set,
                            const std::vector<double>& x, const WorstCaseSettings& settings) {
-  study::SimulationSpec spec = SpecAt(base, set, x, settings.assumed_misalignment_follows_true);
+  scenario::SimulationSpec spec = SpecAt(base, set, x, settings.assumed_misalignment_follows_true);
   // The envelope lifted (see the header): one run gives the demand and the saturation time.
   const std::optional<double> H_max = spec.plant.limits.wheel_momentum;
   spec.plant.limits.wheel_momentum.reset();
@@ -145,7 +145,7 @@ PointOutcome EvaluatePoint(const study::SimulationSpec& base, const UncertainSet
   std::optional<double> stop = settings.stop_above_wheel_momentum;
   if (cap && (!stop || *cap < *stop)) stop = cap;
   spec.settings.stop_above_wheel_momentum = stop;
-  const sim::RunMetrics m = study::RunCase(spec).metrics;
+  const sim::RunMetrics m = scenario::RunCase(spec).metrics;
 
   PointOutcome p;
   p.parameters = ParametersAt(set, x);
@@ -168,7 +168,7 @@ PointOutcome EvaluatePoint(const study::SimulationSpec& base, const UncertainSet
   return p;
 }
 
-WorstCaseResult FindWorstCase(const study::SimulationSpec& base, const UncertainSet& set,
+WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
                               const WorstCaseSettings& settings, std::uint64_t seed, int threads,
                               const Progress& progress) {
   const Box box = SearchBox(set);

@@ -43,13 +43,11 @@
 #include <vector>
 
 #include "search/optimiser.h"
-#include "study/search_spec.h"
-#include "study/simulation_spec.h"
+#include "search/search_settings.h"
+#include "scenario/simulation_spec.h"
 
 namespace tumbledock::search {
 
-using study::SearchParameter;
-using study::UncertainSet;
 
 /// Objective of a run whose state became non-finite [N·m·s].
 inline constexpr double kFailedRunObjective = 0.0;
@@ -107,16 +105,16 @@ using Progress = EvaluationObserver;
 Box SearchBox(const UncertainSet& set);
 /// The named parameter values of coordinates x (searched and fixed parameters).
 nlohmann::json ParametersAt(const UncertainSet& set, const std::vector<double>& x);
-/// `base` with the parameters of x applied (study::ApplyCaseParameters).
-study::SimulationSpec SpecAt(const study::SimulationSpec& base, const UncertainSet& set,
+/// `base` with the parameters of x applied (scenario::ApplyCaseParameters).
+scenario::SimulationSpec SpecAt(const scenario::SimulationSpec& base, const UncertainSet& set,
                              const std::vector<double>& x, bool assumed_misalignment_follows_true);
 /// One simulation of x with the envelope lifted (see above).
-PointOutcome EvaluatePoint(const study::SimulationSpec& base, const UncertainSet& set,
+PointOutcome EvaluatePoint(const scenario::SimulationSpec& base, const UncertainSet& set,
                            const std::vector<double>& x, const WorstCaseSettings& settings);
 
 /// Maximises the peak demanded wheel momentum over `set`. Deterministic for (inputs, seed) and
 /// any thread count.
-WorstCaseResult FindWorstCase(const study::SimulationSpec& base, const UncertainSet& set,
+WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
                               const WorstCaseSettings& settings, std::uint64_t seed, int threads,
                               const Progress& progress = {});
 

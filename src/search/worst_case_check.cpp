@@ -21,7 +21,7 @@ nlohmann::json WorstCaseCheck::ToJson() const {
           {"stop_reason", search.stop_reason}};
 }
 
-WorstCaseCheck CheckWorstCase(const study::SimulationSpec& base, const UncertainSet& set,
+WorstCaseCheck CheckWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
                               const WorstCaseSettings& settings, const WorstCaseResult& found,
                               std::uint64_t seed, int threads) {
   const long dims = set.Dimensions();

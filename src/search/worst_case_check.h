@@ -26,7 +26,7 @@ struct WorstCaseCheck {
 
 /// Runs the check of `found` (a FindWorstCase result over `set` with `settings`); seeded from
 /// `seed` through a stream of its own. Deterministic for any thread count.
-WorstCaseCheck CheckWorstCase(const study::SimulationSpec& base, const UncertainSet& set,
+WorstCaseCheck CheckWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
                               const WorstCaseSettings& settings, const WorstCaseResult& found,
                               std::uint64_t seed, int threads);
 

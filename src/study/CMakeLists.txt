@@ -1,15 +1,7 @@
-# The JSON schemas are embedded in the binary so that the tool validates without locating files.
-file(READ ${PROJECT_SOURCE_DIR}/schemas/study.schema.json STUDY_SCHEMA_TEXT)
-file(READ ${PROJECT_SOURCE_DIR}/schemas/report.schema.json REPORT_SCHEMA_TEXT)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/schemas/study.schema.json ${PROJECT_SOURCE_DIR}/schemas/report.schema.json)
-configure_file(embedded_schemas.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/study/embedded_schemas.h @ONLY)
-
+# study: a study file's JSON → schema check → the typed settings of the layers below; the only
+# place studies are parsed.
 tumbledock_add_library(study
-  SOURCES json_io.cpp schema_validation.cpp study_reader.cpp simulation_spec.cpp campaign_spec.cpp search_spec.cpp feasibility_spec.cpp boundary_spec.cpp study.cpp
-  DEPS tumbledock::analysis tumbledock::sim tumbledock::boundary nlohmann_json::nlohmann_json
-  PRIVATE_DEPS valijson)
-target_include_directories(tumbledock_study PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# GCC 12 reports a false -Wrestrict inside valijson's json_pointer.hpp (std::string::replace after
-# inlining); it is third-party code, so the suppression is confined to the one file including it.
-set_source_files_properties(schema_validation.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+  SOURCES study_reader.cpp simulation_reader.cpp campaign_spec.cpp search_spec.cpp
+          feasibility_spec.cpp boundary_spec.cpp study.cpp
+  DEPS tumbledock::schema tumbledock::analysis tumbledock::search tumbledock::boundary
+       tumbledock::feasibility nlohmann_json::nlohmann_json)

@@ -8,107 +8,23 @@ namespace {
 
 using nlohmann::json;
 
-struct CoordinateInfo {
-  const char* name;
-  Bounds bounds;
-};
-
-const std::vector<CoordinateInfo>& Catalogue() {
-  static const std::vector<CoordinateInfo> c = {
-      {"inertia_ratio", Bounds{0.5, std::nullopt, std::nullopt}},
-      {"misalignment_mm", Bounds::NonNegative()},
-      {"R_wheel", Bounds::Positive()},
-      {"R_thrust", Bounds::Positive()},
-  };
-  return c;
-}
+using boundary::BoundaryCoordinate;
+using boundary::BoundaryDesign;
+using boundary::BoundarySpec;
+using scenario::SimulationSpec;
+using search::SearchSpec;
 
 std::string Known() {
   std::string s;
-  for (const CoordinateInfo& c : Catalogue()) s += (s.empty() ? "" : ", ") + std::string(c.name);
+  for (const std::string& name : boundary::BoundaryCoordinateNames()) {
+    s += (s.empty() ? "" : ", ") + name;
+  }
   return s;
 }
 
 }  // namespace
 
-const char* ToString(BoundaryDesign design) {
-  switch (design) {
-    case BoundaryDesign::kGrid: return "grid";
-    case BoundaryDesign::kSobol: return "sobol";
-    case BoundaryDesign::kLatinHypercube: return "lhs";
-  }
-  return "unknown";
-}
-
-const std::vector<std::string>& BoundaryCoordinateNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const CoordinateInfo& c : Catalogue()) n.push_back(c.name);
-    return n;
-  }();
-  return names;
-}
-
-boundary::SurfaceModelSpec BoundarySpec::SurfaceModel(const SimulationSpec& base) const {
-  boundary::SurfaceModelSpec m;
-  m.kind = fit.model;
-  m.degree = fit.degree;
-  m.max_exponents = fit.max_exponents;
-  for (std::size_t j = 0; j < coordinates.size(); ++j) {
-    m.coordinates.push_back({coordinates[j].name, coordinates[j].min, coordinates[j].max});
-    if (coordinates[j].name == "misalignment_mm") m.misalignment_coordinate = static_cast<int>(j);
-  }
-  m.fixed_misalignment_mm = base.plant.chaser.thrust_offset_C.norm() * 1e3;
-  m.wheel_momentum_max = wheel_momentum_max;
-  // The tracking bound over all spin directions: λ_max(I_C)·|w| (MODEL.md).
-  Eigen::SelfAdjointEigenSolver<Matrix3d> eig(base.plant.chaser.inertia_C);
-  m.chaser_inertia = eig.eigenvalues().maxCoeff();
-  return m;
-}
-
-std::vector<std::vector<double>> BoundarySpec::PointCoordinates(std::uint64_t seed) const {
-  analysis::CampaignDesign d;
-  d.seed = seed;
-  if (design == BoundaryDesign::kGrid) {
-    d.kind = analysis::CampaignKind::kSweep;
-    d.cases = 1;
-    for (const BoundaryCoordinate& c : coordinates) {
-      analysis::GridAxis axis;
-      axis.name = c.name;
-      for (long k = 0; k < c.points; ++k) {
-        axis.values.push_back(c.points == 1 ? 0.5 * (c.min + c.max)
-                                            : c.min + (c.max - c.min) * static_cast<double>(k) /
-                                                          static_cast<double>(c.points - 1));
-      }
-      d.cases *= c.points;
-      d.grid.push_back(axis);
-    }
-  } else {
-    d.kind = analysis::CampaignKind::kMonteCarlo;
-    d.cases = points;
-    d.sampling = design == BoundaryDesign::kSobol ? analysis::Sampling::kSobol
-                                                  : analysis::Sampling::kLatinHypercube;
-    for (const BoundaryCoordinate& c : coordinates) {
-      analysis::ParameterDistribution p;
-      p.name = c.name;
-      p.kind = analysis::DistributionKind::kUniform;
-      p.min = c.min;
-      p.max = c.max;
-      d.parameters.push_back(p);
-    }
-  }
-  const analysis::CaseSampler sampler(d);
-  std::vector<std::vector<double>> out;
-  for (long i = 0; i < d.cases; ++i) {
-    const analysis::CaseParameters cp = sampler.Case(i);
-    std::vector<double> z;
-    for (const BoundaryCoordinate& c : coordinates) z.push_back(cp.Find(c.name)->at(0));
-    out.push_back(z);
-  }
-  return out;
-}
-
-BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
+boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
                               const SearchSpec& inner) {
   BoundarySpec b;
   if (!r.Has("/boundary")) {
@@ -135,9 +51,8 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
   } else {
     for (const auto& [name, value] : section["coordinates"].items()) {
       const std::string at = "/boundary/coordinates/" + name;
-      const auto info = std::find_if(Catalogue().begin(), Catalogue().end(),
-                                     [&](const CoordinateInfo& c) { return name == c.name; });
-      if (info == Catalogue().end()) {
+      const scenario::CaseParameterInfo* info = scenario::FindCaseParameter(name);
+      if (info == nullptr || !info->boundary_coordinate) {
         r.AddIssue(at, name == "debris_spin_deg_s"
                            ? "the spin magnitude is what the boundary solves for (boundary/spin_deg_s)"
                            : "not a boundary coordinate; known: " + Known());
@@ -145,8 +60,8 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
       }
       BoundaryCoordinate c;
       c.name = name;
-      c.min = r.RequiredNumber(at + "/min", info->bounds);
-      c.max = r.RequiredNumber(at + "/max", info->bounds);
+      c.min = r.RequiredNumber(at + "/min", BoundsOf(info->range));
+      c.max = r.RequiredNumber(at + "/max", BoundsOf(info->range));
       if (!(c.max > c.min)) {
         r.AddIssue(at + "/max", "empty range: max = " + std::to_string(c.max) +
                                     " must be above min = " + std::to_string(c.min));
@@ -292,7 +207,7 @@ BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
 
   // The inner worst-case search: the study's search section, with the spin magnitude and the
   // coordinates fixed per evaluation (they must not be searched there too).
-  for (const SearchParameter& p : inner.uncertain.parameters) {
+  for (const search::SearchParameter& p : inner.uncertain.parameters) {
     const bool clash = p.name == "debris_spin_deg_s" ||
                        std::any_of(b.coordinates.begin(), b.coordinates.end(),
                                    [&](const BoundaryCoordinate& c) { return c.name == p.name; });

@@ -1,111 +1,14 @@
 #pragma once
-/// Boundary studies (kind "boundary", issue 6): where the wheels begin to saturate, as the critical
-/// debris spin ω_crit over design/uncertainty coordinates. The `boundary` section read into typed
-/// specs; the run itself (root search of worst-case searches, fit, verification) is in
-/// boundary/boundary_study.h, one layer up, because it runs the inner worst-case search
-/// (search/worst_case.h). The inner search's set and optimiser come from the study's `search`
-/// section (the worstcase study's format); the boundary fixes the spin magnitude and the
-/// coordinates in it, so what the search section leaves searched (at least the spin direction)
-/// is the uncertainty the worst case is taken over.
-///
-///   "boundary": {
-///     "coordinates": {"misalignment_mm": {"min": 0, "max": 15, "points": 4}, ...},
-///     "design": "grid" | "sobol" | "lhs",  "points": N (sobol/lhs),
-///     "spin_deg_s": {"initial_lower", "initial_upper", "min", "max", "tolerance",
-///                    "max_evaluations", "expand_factor"},
-///     "stop_margin": ε, "stop_at_first_saturation": true,
-///     "fit": {"model": "polynomial" | "tracking_plus_misalignment", "degree",
-///             "degrees": {"<coordinate>": max exponent}, "exclude_below_deg_s", "loss", "loss_scale_deg_s", "cv_folds"},
-///     "verification": {"points", "inside_factor", "outside_factor", "min_spin_deg_s", "refinement_rounds",
-///                      "independent": {"samples", "polishes", "polish_evaluations",
-///                                      "max_corrections"}},
-///     "reference": {"label", "spin_deg_s"}        (drawn on the acceptable-area plots)
-///   }
-/// Coordinates: scalar campaign parameters other than the spin magnitude (inertia_ratio,
-/// misalignment_mm, R_wheel, R_thrust), each with min < max (the fit scales them to [−1, 1]).
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include "analysis/sampling.h"
-#include "boundary/root_finder.h"
-#include "boundary/surface_fit.h"
-#include "study/search_spec.h"
-#include "study/simulation_spec.h"
+/// Boundary studies (kind "boundary"): the `boundary` section read into boundary::BoundarySpec
+/// (boundary/boundary_settings.h documents the section), with every issue's JSON pointer.
+#include "boundary/boundary_settings.h"
 #include "study/study_reader.h"
 
 namespace tumbledock::study {
 
-struct BoundaryCoordinate {
-  std::string name;   ///< a scalar campaign parameter (its unit in the name)
-  double min = 0.0;
-  double max = 1.0;   ///< > min
-  long points = 3;    ///< grid points (grid design)
-};
-
-enum class BoundaryDesign { kGrid, kSobol, kLatinHypercube };
-const char* ToString(BoundaryDesign design);
-
-struct BoundaryFitSpec {
-  boundary::SurfaceModelKind model = boundary::SurfaceModelKind::kPolynomial;
-  int degree = 2;                                  ///< polynomial total degree
-  std::vector<int> max_exponents;                  ///< per coordinate (−1: none); fit/degrees
-  /// Points with ω_crit below this [deg/s] are reported but not fitted: the boundary jumps (from
-  /// ≈5 to ≈1.2 deg/s between 4.5 and 5 mm of misalignment, where the approach impulse alone
-  /// nearly fills the wheels), and one smooth surface across a jump fits neither side.
-  double exclude_below_deg_s = 0.0;
-  boundary::LossKind loss = boundary::LossKind::kSquared;
-  double loss_scale = 1.0;                         ///< robust loss scale [deg/s]
-  int cv_folds = 4;                                ///< 0: no cross-validation
-};
-
-struct BoundaryVerificationSpec {
-  long points = 6;              ///< coordinates drawn (Philox) in the box; 2 runs each
-  double inside_factor = 0.97;  ///< spin = factor·ω_fit, expected not to saturate
-  double outside_factor = 1.03; ///< expected to saturate
-  /// Smallest fitted spin a verification point may have [deg/s]: below it the ±(1 − factor) band
-  /// is narrower than the boundary points' own root tolerance, so the check would test the root
-  /// finder, not the surface. Default: spin tolerance / (outside_factor − 1).
-  double min_spin_deg_s = 0.0;
-  /// The independent search (boundary/boundary_study.h): shifted-Sobol points under its own
-  /// seed (default 16 per searched coordinate), BOBYQA polishes from its best points and the
-  /// evaluations of each (default 10 per searched coordinate).
-  long independent_samples = 0;
-  int independent_polishes = 2;
-  long independent_polish_evaluations = 0;
-  /// Root searches again per point after counterexamples, before the point is unresolved.
-  int max_corrections = 2;
-  /// Verification rounds that may add boundary points where the previous round misclassified a
-  /// run, before the last round's rate is reported (0: verify the design's fit only).
-  int refinement_rounds = 2;
-};
-
-struct BoundarySpec {
-  std::vector<BoundaryCoordinate> coordinates;
-  BoundaryDesign design = BoundaryDesign::kGrid;
-  long points = 0;                      ///< boundary points planned (grid: product of sizes)
-  boundary::RootSettings spin;          ///< along the spin magnitude [deg/s]
-  double stop_margin = 0.05;            ///< runs stop above H_max·(1 + ε)
-  bool stop_at_first_saturation = true; ///< the inner search ends at its first saturating run
-  BoundaryFitSpec fit;
-  BoundaryVerificationSpec verification;
-  double wheel_momentum_max = 1.0;      ///< H_max of the study [N·m·s]
-  std::string reference_label;          ///< optional reference spin on the plots
-  std::optional<double> reference_spin_deg_s;
-  /// The fit model spec (coordinates, constants from the base simulation).
-  boundary::SurfaceModelSpec SurfaceModel(const SimulationSpec& base) const;
-  /// Coordinate values of every boundary point (grid: last coordinate fastest; sobol/lhs: the
-  /// analysis sampler, uniform over each range, with the study seed).
-  std::vector<std::vector<double>> PointCoordinates(std::uint64_t seed) const;
-};
-
-/// The coordinate names a boundary study accepts.
-const std::vector<std::string>& BoundaryCoordinateNames();
-
 /// Reads /boundary of a boundary study (its `search` section read before, as `inner`); issues go
 /// to `reader`.
-BoundarySpec ReadBoundarySpec(StudyReader& reader, const SimulationSpec& base,
-                              const SearchSpec& inner);
+boundary::BoundarySpec ReadBoundarySpec(StudyReader& reader, const scenario::SimulationSpec& base,
+                                        const search::SearchSpec& inner);
 
 }  // namespace tumbledock::study

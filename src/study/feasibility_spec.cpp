@@ -4,7 +4,9 @@
 
 namespace tumbledock::study {
 
-FeasibilitySpec ReadFeasibilitySpec(StudyReader& r, double duration) {
+using feasibility::FeasibilitySpec;
+
+feasibility::FeasibilitySpec ReadFeasibilitySpec(StudyReader& r, double duration) {
   FeasibilitySpec spec;
   spec.capture_time_max = r.Number("/feasibility/requirements/capture_time_max_s", duration,
                                    Bounds::Positive());

@@ -4,28 +4,28 @@
 #include <cmath>
 #include <sstream>
 
-#include "study/campaign_spec.h"
 
 namespace tumbledock::study {
 namespace {
 
 using nlohmann::json;
 
+using search::DesignSpec;
+using search::OptimiserSettings;
+using search::SearchParameter;
+using search::SearchShape;
+using search::SearchSpec;
+using search::SizingSpec;
+
 SearchShape ShapeOf(const std::string& name) {
-  if (name == "debris_spin_direction" || name == "misalignment_direction") {
-    return SearchShape::kDirection;
-  }
-  if (name == "initial_position_offset_m" || name == "initial_velocity_offset_m_s") {
-    return SearchShape::kVector;
-  }
-  return SearchShape::kScalar;
+  const scenario::CaseParameterInfo* info = scenario::FindCaseParameter(name);
+  return info != nullptr ? info->shape : SearchShape::kScalar;
 }
 
-/// Bounds a scalar parameter's values must respect (those of campaign_spec.cpp's catalogue).
+/// Bounds a scalar parameter's values must respect (the catalogue's).
 Bounds ScalarBounds(const std::string& name) {
-  if (name == "inertia_ratio") return Bounds{0.5, std::nullopt, std::nullopt};
-  if (name == "debris_spin_deg_s" || name == "misalignment_mm") return Bounds::NonNegative();
-  return Bounds::Positive();
+  const scenario::CaseParameterInfo* info = scenario::FindCaseParameter(name);
+  return info != nullptr ? BoundsOf(info->range) : Bounds{};
 }
 
 std::string Str(double v) {
@@ -129,126 +129,7 @@ OptimiserSettings ReadOptimiser(StudyReader& r, const std::string& at, Optimiser
 
 }  // namespace
 
-long SearchBudget(const OptimiserSettings& o) {
-  const bool polish = o.local_algorithm != "none";
-  return o.screening + o.max_evaluations + (polish ? o.local_starts * o.local_evaluations : 0);
-}
-
-bool SearchParameter::Searched() const { return fixed.empty(); }
-
-int SearchParameter::Dimensions() const {
-  if (!Searched()) return 0;
-  return shape == SearchShape::kScalar ? 1 : 3;
-}
-
-int UncertainSet::Dimensions() const {
-  int n = 0;
-  for (const SearchParameter& p : parameters) n += p.Dimensions();
-  return n;
-}
-
-const SearchParameter* UncertainSet::Find(const std::string& name) const {
-  for (const SearchParameter& p : parameters) {
-    if (p.name == name) return &p;
-  }
-  return nullptr;
-}
-
-void UncertainSet::Fix(const std::string& name, std::vector<double> value) {
-  SearchParameter p;
-  p.name = name;
-  p.shape = ShapeOf(name);
-  p.fixed = std::move(value);
-  for (SearchParameter& q : parameters) {
-    if (q.name == name) {
-      q = p;
-      return;
-    }
-  }
-  parameters.push_back(p);
-}
-
-void UncertainSet::SetRange(const std::string& name, double lower, double upper) {
-  SearchParameter p;
-  p.name = name;
-  p.shape = SearchShape::kScalar;
-  p.lower = {lower};
-  p.upper = {upper};
-  if (lower == upper) p.fixed = {lower};
-  for (SearchParameter& q : parameters) {
-    if (q.name == name) {
-      q = p;
-      return;
-    }
-  }
-  parameters.push_back(p);
-}
-
-std::vector<double> CoordinatesOf(const UncertainSet& set, const json& parameters,
-                                  std::string* why) {
-  // Campaign values are drawn inside their ranges and written with 17 digits: a relative slack
-  // of 1e-12 only forgives the last digit of a bound that was itself printed and re-read.
-  constexpr double kBoundSlack = 1e-12;
-  const auto fail = [&](const std::string& reason) {
-    if (why != nullptr) *why = reason;
-    return std::vector<double>{};
-  };
-  if (!parameters.is_object()) return fail("the point is not an object of parameter values");
-  for (const auto& [name, value] : parameters.items()) {
-    (void)value;
-    if (set.Find(name) == nullptr) return fail(name + " is varied but not part of the set");
-  }
-  const auto inside = [&](double v, double lo, double hi) {
-    const double slack = kBoundSlack * std::max({1.0, std::abs(lo), std::abs(hi)});
-    return v >= lo - slack && v <= hi + slack;
-  };
-  std::vector<double> x;
-  for (const SearchParameter& p : set.parameters) {
-    const std::size_t size = p.shape == SearchShape::kScalar ? 1 : 3;
-    if (!parameters.contains(p.name)) {
-      if (p.Searched()) return fail(p.name + " is searched but the point has no value for it");
-      continue;  // fixed and not varied: the point takes the set's value
-    }
-    const json& v = parameters[p.name];
-    std::vector<double> values;
-    if (v.is_number() && size == 1) {
-      values = {v.get<double>()};
-    } else if (v.is_array() && v.size() == size) {
-      for (const json& c : v) {
-        if (!c.is_number()) return fail(p.name + " has a non-numeric component");
-        values.push_back(c.get<double>());
-      }
-    } else {
-      return fail(p.name + " has no value of its shape (\"base\" or a wrong size)");
-    }
-    if (!p.Searched()) {
-      for (std::size_t i = 0; i < size; ++i) {
-        if (!inside(values[i], p.fixed[i], p.fixed[i])) {
-          return fail(p.name + " = " + Str(values[i]) + " differs from the set's fixed value " +
-                      Str(p.fixed[i]));
-        }
-      }
-      continue;
-    }
-    if (p.shape == SearchShape::kDirection) {
-      const double norm = std::sqrt(values[0] * values[0] + values[1] * values[1] +
-                                    values[2] * values[2]);
-      if (!(norm > 0.0)) return fail(p.name + " is not a direction (zero vector)");
-      for (double& c : values) x.push_back(c / norm);  // a unit vector lies in [−1, 1]³
-      continue;
-    }
-    for (std::size_t i = 0; i < size; ++i) {
-      if (!inside(values[i], p.lower[i], p.upper[i])) {
-        return fail(p.name + " = " + Str(values[i]) + " is outside [" + Str(p.lower[i]) + ", " +
-                    Str(p.upper[i]) + "]");
-      }
-      x.push_back(std::clamp(values[i], p.lower[i], p.upper[i]));
-    }
-  }
-  return x;
-}
-
-SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
+search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
   SearchSpec spec;
   if (!r.Has("/search")) {
     r.AddIssue("/search", "a search study needs a search section (uncertain set, optimiser)");
@@ -257,7 +138,7 @@ SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
   const json& uncertain = r.Has("/search/uncertain")
                               ? r.document().at(json::json_pointer("/search/uncertain"))
                               : json::object();
-  const std::vector<std::string>& known = CampaignParameterNames();
+  const std::vector<std::string>& known = scenario::CaseParameterNames();
   for (const auto& [name, entry] : uncertain.items()) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string list;
@@ -279,17 +160,17 @@ SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
     const std::string what = std::to_string(budget) + " evaluations (screening + max_evaluations + " +
                              "local_starts × local_evaluations) for " + std::to_string(dims) +
                              " searched coordinates";
-    if (budget < kMinSearchEvaluationsPerCoordinate * dims) {
+    if (budget < search::kMinSearchEvaluationsPerCoordinate * dims) {
       r.AddIssue("/search/optimiser",
                  what + " cannot be called a worst case (fewer than " +
-                     std::to_string(kMinSearchEvaluationsPerCoordinate) +
+                     std::to_string(search::kMinSearchEvaluationsPerCoordinate) +
                      " per coordinate: little more than the centre and the axis points); give at "
-                     "least " + std::to_string(kMinSearchEvaluationsPerCoordinate * dims));
-    } else if (budget < kAdequateSearchEvaluationsPerCoordinate * dims) {
+                     "least " + std::to_string(search::kMinSearchEvaluationsPerCoordinate * dims));
+    } else if (budget < search::kAdequateSearchEvaluationsPerCoordinate * dims) {
       r.AddWarning("/search/optimiser",
-                   what + ": fewer than " + std::to_string(kAdequateSearchEvaluationsPerCoordinate) +
+                   what + ": fewer than " + std::to_string(search::kAdequateSearchEvaluationsPerCoordinate) +
                        " per coordinate, so the worst case found may well be below the true one; "
-                       "give at least " + std::to_string(kAdequateSearchEvaluationsPerCoordinate * dims));
+                       "give at least " + std::to_string(search::kAdequateSearchEvaluationsPerCoordinate * dims));
     }
   }
   spec.runaway_wheel_momentum =

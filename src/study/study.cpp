@@ -2,8 +2,13 @@
 
 #include <filesystem>
 
-#include "study/json_io.h"
-#include "study/schema_validation.h"
+#include "schema/json_io.h"
+#include "schema/schema_validation.h"
+#include "study/boundary_spec.h"
+#include "study/campaign_spec.h"
+#include "study/feasibility_spec.h"
+#include "study/search_spec.h"
+#include "study/simulation_reader.h"
 
 namespace tumbledock::study {
 
@@ -26,7 +31,7 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
     throw ConfigError(file, "", "expected a JSON object (a study), got " +
                                     std::string(document.type_name()));
   }
-  std::vector<ConfigIssue> schema_issues = ValidateWithSchema(document, StudySchema(), file);
+  std::vector<ConfigIssue> schema_issues = schema::ValidateWithSchema(document, schema::StudySchema(), file);
   if (!schema_issues.empty()) throw ConfigError(std::move(schema_issues));
 
   StudyReader reader(file, document);
@@ -86,8 +91,8 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   if (study.kind == StudyKind::kFeasibility && reader.Has("/boundary")) {
     // The feasibility's boundary part searches the shared set without what the boundary fixes
     // (the spin magnitude and its coordinates): cli/feasibility_command.cpp removes them.
-    SearchSpec inner = study.search;
-    std::erase_if(inner.uncertain.parameters, [&](const SearchParameter& p) {
+    search::SearchSpec inner = study.search;
+    std::erase_if(inner.uncertain.parameters, [&](const search::SearchParameter& p) {
       return p.name == "debris_spin_deg_s" || reader.Has("/boundary/coordinates/" + p.name);
     });
     study.boundary = ReadBoundarySpec(reader, study.simulation, inner);
@@ -104,7 +109,7 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   study.resolved = reader.resolved();
   if ((study.IsCampaign() || study.IsSearch() || study.kind == StudyKind::kBoundary) &&
       study.assumed_misalignment_follows_true &&
-      study.simulation.control.mode == ControlMode::kSdre) {
+      study.simulation.control.mode == scenario::ControlMode::kSdre) {
     // Absent means "each case's true misalignment"; the resolved default (the base case's) would
     // freeze the belief when the study is reloaded (rerun, resume).
     study.resolved["control"]["sdre"].erase("assumed_misalignment");
@@ -112,16 +117,21 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   return study;
 }
 
+boundary::BoundaryJob Study::BoundaryJob() const {
+  return boundary::BoundaryJob{name, seed, simulation, search, boundary,
+                               assumed_misalignment_follows_true};
+}
+
 analysis::CaseFunction MakeCaseFunction(const Study& study) {
   // Captured by value: each call copies the base spec, so threads share nothing mutable.
-  const SimulationSpec base = study.simulation;
+  const scenario::SimulationSpec base = study.simulation;
   const bool follows = study.assumed_misalignment_follows_true;
-  return [base, follows](const analysis::CaseParameters& parameters) {
-    return RunCase(ApplyCaseParameters(base, parameters, follows));
+  return [base, follows](const scenario::CaseParameters& parameters) {
+    return scenario::RunCaseAt(base, parameters, follows);
   };
 }
 
-Study LoadStudy(const std::string& path) { return LoadStudyFromJson(ReadJsonFile(path), path); }
+Study LoadStudy(const std::string& path) { return LoadStudyFromJson(schema::ReadJsonFile(path), path); }
 
 std::string StudyNameProblem(const std::string& name) {
   const std::string rule =

@@ -7,11 +7,11 @@
 
 #include "analysis/campaign.h"
 #include "analysis/sampling.h"
-#include "study/boundary_spec.h"
-#include "study/campaign_spec.h"
-#include "study/feasibility_spec.h"
-#include "study/search_spec.h"
-#include "study/simulation_spec.h"
+#include "boundary/boundary_settings.h"
+#include "core/error.h"
+#include "feasibility/feasibility_settings.h"
+#include "scenario/simulation_spec.h"
+#include "search/search_settings.h"
 
 namespace tumbledock::study {
 
@@ -33,16 +33,18 @@ struct Study {
   std::uint64_t seed = 1;
   nlohmann::json resolved;  ///< the study with every default filled in
   std::vector<std::string> warnings;  ///< "file: pointer: message" (legal but doubtful settings)
-  SimulationSpec simulation;  ///< the base simulation (every kind has one)
+  scenario::SimulationSpec simulation;  ///< the base simulation (every kind has one)
   analysis::CampaignDesign campaign;  ///< montecarlo and sweep; feasibility: its Monte Carlo
-  FeasibilitySpec feasibility;        ///< feasibility only
-  SearchSpec search;                  ///< worstcase, design and sizing; boundary: its inner search
-  BoundarySpec boundary;              ///< boundary only (study/boundary_spec.h)
+  feasibility::FeasibilitySpec feasibility;     ///< feasibility only
+  search::SearchSpec search;                ///< worstcase, design and sizing; boundary: its inner search
+  boundary::BoundarySpec boundary;            ///< boundary only (study/boundary_spec.h)
   /// No control/sdre/assumed_misalignment given: each case's controller believes its true one.
   bool assumed_misalignment_follows_true = true;
   bool IsSearch() const {
     return kind == StudyKind::kWorstCase || kind == StudyKind::kDesign || kind == StudyKind::kSizing;
   }
+  /// What a boundary run needs of this study (kind boundary, and feasibility's boundary part).
+  boundary::BoundaryJob BoundaryJob() const;
   bool IsCampaign() const {
     return kind != StudyKind::kSimulation && kind != StudyKind::kBoundary && !IsSearch();
   }

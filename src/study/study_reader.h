@@ -10,6 +10,7 @@
 
 #include "core/eigen_types.h"
 #include "core/error.h"
+#include "scenario/case_parameters.h"
 
 namespace tumbledock::study {
 
@@ -22,6 +23,11 @@ struct Bounds {
   static Bounds NonNegative() { return Bounds{0.0, std::nullopt, std::nullopt}; }
   static Bounds Closed(double lo, double hi) { return Bounds{lo, std::nullopt, hi}; }
 };
+
+/// The bounds a case parameter's values must respect (scenario/case_parameters.h).
+inline Bounds BoundsOf(const scenario::ParameterRange& range) {
+  return Bounds{range.min, range.exclusive_min, std::nullopt};
+}
 
 class StudyReader {
  public:

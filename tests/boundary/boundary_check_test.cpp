@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "boundary/boundary_study.h"
+#include "report/boundary_output.h"
 #include "boundary/point_search.h"
 #include "search/worst_case.h"
 #include "study/study.h"
@@ -78,7 +79,7 @@ GridRoot BruteForceRoot(const study::Study& s, const std::vector<double>& z) {
   double lowest_saturating = 1e300;
   const RootResult r = FindSignChange(
       [&](double spin) {
-        study::UncertainSet set = s.search.uncertain;
+        search::UncertainSet set = s.search.uncertain;
         set.Fix(s.boundary.coordinates[0].name, {z[0]});
         set.Fix("debris_spin_deg_s", {spin});
         std::vector<double> peak(grid.size());
@@ -107,7 +108,7 @@ TEST(BoundaryCheck, RootMatchesABruteForceInnerMaximumWithTheWorstDirectionOffTh
   BoundaryOptions options;
   options.threads = 2;
   options.quiet = true;
-  const BoundaryRun run = RunBoundaryStudy(s, options);
+  const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points.size(), 2u);
   for (const BoundaryPoint& p : run.points) {
     ASSERT_TRUE(p.HasRoot()) << p.error << " " << p.root.message;
@@ -143,7 +144,7 @@ TEST(BoundaryCheck, WeakenedInnerSearchIsCaughtAndItsPointsCorrected) {
   BoundaryOptions options;
   options.threads = 2;
   options.quiet = true;
-  const BoundaryRun run = RunBoundaryStudy(s, options);
+  const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points_checked, 2);
   EXPECT_GE(run.points_corrected, 1) << "the weak search's roots were not caught";
   for (const BoundaryPoint& p : run.points) {
@@ -155,12 +156,12 @@ TEST(BoundaryCheck, WeakenedInnerSearchIsCaughtAndItsPointsCorrected) {
     EXPECT_LT(p.root.root, p.uncorrected_roots.front());
     EXPECT_TRUE(p.Verified()) << "the corrected point still has a counterexample";
   }
-  const json result = BoundaryResultJson(s, run, json::object());
+  const json result = report::BoundaryResultJson(s.BoundaryJob(), run, json::object());
   EXPECT_EQ(result["independent_check"]["points_corrected"], run.points_corrected);
 }
 
 TEST(BoundaryCheck, NeighboursAreTheNearestPointsInScaledCoordinates) {
-  study::BoundarySpec b;
+  boundary::BoundarySpec b;
   b.coordinates = {{"misalignment_mm", 0.0, 4.0, 5}, {"R_wheel", 100.0, 200.0, 2}};
   std::vector<BoundaryPoint> points(4);
   points[0].coordinates = {0.0, 100.0};

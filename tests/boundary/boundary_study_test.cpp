@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "boundary/boundary_study.h"
+#include "report/boundary_output.h"
 #include "study/study.h"
 
 namespace tumbledock::boundary {
@@ -44,7 +45,7 @@ TEST(BoundaryStudy, FittedSurfaceSeparatesSaturatingFromSafeRuns) {
   BoundaryOptions options;
   options.threads = 2;
   options.quiet = true;
-  const BoundaryRun run = RunBoundaryStudy(s, options);
+  const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points.size(), 4u);
   for (const BoundaryPoint& p : run.points) {
     ASSERT_TRUE(p.HasRoot()) << p.error << " " << p.root.message;
@@ -69,7 +70,7 @@ TEST(BoundaryStudy, FittedSurfaceSeparatesSaturatingFromSafeRuns) {
   // The acceptance level.
   EXPECT_GE(static_cast<double>(correct) / ran, 0.95)
       << correct << " of " << ran << "; fit rms " << run.fit->rms_residual << " deg/s";
-  const json result = BoundaryResultJson(s, run, json::object());
+  const json result = report::BoundaryResultJson(s.BoundaryJob(), run, json::object());
   EXPECT_EQ(result["points"].size(), 4u);
   EXPECT_TRUE(result["points"][0]["omega_crit"].is_number());
   EXPECT_TRUE(result["fit"]["covariance"].is_array());
@@ -90,7 +91,7 @@ TEST(BoundaryStudy, RefinementAddsPointsWhereTheVerificationFailedAndVerifiesAfr
   BoundaryOptions options;
   options.threads = 2;
   options.quiet = true;
-  const BoundaryRun run = RunBoundaryStudy(s, options);
+  const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.verification_rounds.size(), 2u);
   const VerificationRound& first = run.verification_rounds[0];
   const VerificationRound& second = run.verification_rounds[1];
@@ -116,7 +117,7 @@ TEST(BoundaryStudy, RefinementAddsPointsWhereTheVerificationFailedAndVerifiesAfr
   for (const VerificationCase& c : second.cases) {
     for (const VerificationCase& d : first.cases) EXPECT_NE(c.coordinates, d.coordinates);
   }
-  const json result = BoundaryResultJson(s, run, json::object());
+  const json result = report::BoundaryResultJson(s.BoundaryJob(), run, json::object());
   EXPECT_EQ(result["verification"]["round"], 1);
   ASSERT_EQ(result["verification"]["rounds"].size(), 2u);
   EXPECT_EQ(result["verification"]["rounds"][0]["points_added"], first.points_added);
@@ -143,11 +144,11 @@ TEST(BoundaryStudy, CensoredPointIsReportedNotFaked) {
   const study::Study s = study::LoadStudyFromJson(doc, "censored.json");
   BoundaryOptions options;
   options.quiet = true;
-  const BoundaryRun run = RunBoundaryStudy(s, options);
+  const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points.size(), 1u);
   EXPECT_EQ(run.points[0].root.status, RootStatus::kAboveRange) << run.points[0].root.message;
   EXPECT_FALSE(run.fit.has_value());
-  const json result = BoundaryResultJson(s, run, json::object());
+  const json result = report::BoundaryResultJson(s.BoundaryJob(), run, json::object());
   EXPECT_TRUE(result["points"][0]["omega_crit"].is_null());
   EXPECT_EQ(result["points"][0]["status"], "above_range");
   EXPECT_EQ(result["fit"]["status"], "not_fitted");

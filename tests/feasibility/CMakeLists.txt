@@ -1,9 +1,9 @@
 # The feasibility requirement table and verdict rules, the body of evidence, the wheel
 # recommendation and the quality gates (no simulation).
 tumbledock_add_test(feasibility_requirements_test SOURCES requirements_test.cpp
-  DEPS tumbledock::feasibility)
+  DEPS tumbledock::feasibility tumbledock::study)
 tumbledock_add_test(feasibility_evidence_test SOURCES evidence_test.cpp
-  DEPS tumbledock::feasibility)
+  DEPS tumbledock::feasibility tumbledock::study)
 # Properties of the composed report on small random studies, run through the executable.
 tumbledock_add_test(feasibility_property_test SOURCES feasibility_property_test.cpp
   DEPS nlohmann_json::nlohmann_json)

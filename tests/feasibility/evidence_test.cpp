@@ -199,28 +199,28 @@ TEST(Quality, GatesAtTheirDocumentedThresholds) {
 }
 
 TEST(CoordinatesOf, MapsACampaignPointIntoTheSearchsCoordinates) {
-  study::UncertainSet set;
+  search::UncertainSet set;
   set.SetRange("debris_spin_deg_s", 20.0, 27.0);
-  study::SearchParameter direction;
+  search::SearchParameter direction;
   direction.name = "misalignment_direction";
-  direction.shape = study::SearchShape::kDirection;
+  direction.shape = search::SearchShape::kDirection;
   set.parameters.push_back(direction);
   std::string why;
-  const std::vector<double> x = study::CoordinatesOf(
+  const std::vector<double> x = search::CoordinatesOf(
       set, json{{"debris_spin_deg_s", 23.0}, {"misalignment_direction", {0.0, 3.0, 4.0}}}, &why);
   ASSERT_EQ(x.size(), 4u) << why;
   EXPECT_EQ(x[0], 23.0);
   EXPECT_NEAR(x[2], 0.6, kProductTolerance);
   EXPECT_NEAR(x[3], 0.8, kProductTolerance);
   // Outside the set: out of range, a parameter the set does not vary, a missing one.
-  EXPECT_TRUE(study::CoordinatesOf(set, json{{"debris_spin_deg_s", 28.0},
+  EXPECT_TRUE(search::CoordinatesOf(set, json{{"debris_spin_deg_s", 28.0},
                                              {"misalignment_direction", {1, 0, 0}}}, &why).empty());
   EXPECT_NE(why.find("outside [20, 27]"), std::string::npos) << why;
-  EXPECT_TRUE(study::CoordinatesOf(set, json{{"debris_spin_deg_s", 23.0},
+  EXPECT_TRUE(search::CoordinatesOf(set, json{{"debris_spin_deg_s", 23.0},
                                              {"misalignment_direction", {1, 0, 0}},
                                              {"R_wheel", 150.0}}, &why).empty());
   EXPECT_NE(why.find("R_wheel"), std::string::npos) << why;
-  EXPECT_TRUE(study::CoordinatesOf(set, json{{"debris_spin_deg_s", 23.0}}, &why).empty());
+  EXPECT_TRUE(search::CoordinatesOf(set, json{{"debris_spin_deg_s", 23.0}}, &why).empty());
   EXPECT_NE(why.find("misalignment_direction"), std::string::npos) << why;
 }
 

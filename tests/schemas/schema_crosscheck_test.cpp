@@ -1,5 +1,5 @@
 // Every studies/*.json against schemas/study.schema.json and every committed reports/**/report.json
-// against schemas/report.schema.json, twice: with our valijson path (study::ValidateWithSchema,
+// against schemas/report.schema.json, twice: with our valijson path (schema::ValidateWithSchema,
 // what the tool uses) and with Debian's python3-jsonschema (an independent implementation, run by
 // tests/schemas/validate_with_jsonschema.py, which also checks that every study key is described).
 #include <gtest/gtest.h>
@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "study/json_io.h"
-#include "study/schema_validation.h"
+#include "schema/json_io.h"
+#include "schema/schema_validation.h"
 
 namespace tumbledock {
 namespace {
@@ -41,7 +41,7 @@ TEST(SchemaCrossCheck, EveryStudyValidatesWithValijson) {
   ASSERT_FALSE(studies.empty());
   for (const fs::path& p : studies) {
     const std::vector<ConfigIssue> issues =
-        study::ValidateWithSchema(study::ReadJsonFile(p.string()), study::StudySchema(), p.string());
+        schema::ValidateWithSchema(schema::ReadJsonFile(p.string()), schema::StudySchema(), p.string());
     EXPECT_TRUE(issues.empty()) << FormatIssues(issues);
   }
 }
@@ -51,7 +51,7 @@ TEST(SchemaCrossCheck, EveryCommittedReportValidatesWithValijson) {
   ASSERT_FALSE(reports.empty());
   for (const fs::path& p : reports) {
     const std::vector<ConfigIssue> issues =
-        study::ValidateWithSchema(study::ReadJsonFile(p.string()), study::ReportSchema(), p.string());
+        schema::ValidateWithSchema(schema::ReadJsonFile(p.string()), schema::ReportSchema(), p.string());
     EXPECT_TRUE(issues.empty()) << FormatIssues(issues);
   }
 }

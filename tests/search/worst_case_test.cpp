@@ -34,7 +34,7 @@ UncertainSet DirectionSet() {
   set.Fix("debris_spin_deg_s", {kSpinDegS});
   SearchParameter dir;
   dir.name = "debris_spin_direction";
-  dir.shape = study::SearchShape::kDirection;
+  dir.shape = search::SearchShape::kDirection;
   set.parameters.push_back(dir);
   set.SetRange("misalignment_mm", 0.0, 5.0);
   return set;
@@ -76,7 +76,7 @@ TEST(WorstCase, LiftedEvaluationGivesTheLimitedRunsSaturationTime) {
   const PointOutcome lifted = EvaluatePoint(s.simulation, set, x, WorstCaseSettings{});
   ASSERT_TRUE(lifted.saturated);
   EXPECT_GT(lifted.peak_demanded_wheel_momentum, 0.4);
-  const sim::RunMetrics limited = study::RunCase(SpecAt(s.simulation, set, x, true)).metrics;
+  const sim::RunMetrics limited = scenario::RunCase(SpecAt(s.simulation, set, x, true)).metrics;
   ASSERT_TRUE(limited.saturated);
   // Same trajectory until first contact; the two flags may differ by one RK4 step (an RK4 stage
   // inside that step can touch the envelope first): T_c / substeps = 0.1 s.
@@ -116,7 +116,7 @@ TEST(WorstCase, StopAtFirstSaturationEndsTheSearch) {
   settings.optimiser.random_comparison = false;
   settings.stop_at_first_saturation = true;
   settings.stop_above_wheel_momentum = 0.3;  // and each run at the crossing
-  study::SimulationSpec base = s.simulation;
+  scenario::SimulationSpec base = s.simulation;
   base.plant.limits.wheel_momentum = 0.3;
   const WorstCaseResult r = FindWorstCase(base, DirectionSet(), settings, 3, 2);
   EXPECT_TRUE(r.saturated);
@@ -129,7 +129,7 @@ TEST(Sizing, RecommendedWheelDoesNotSaturateAndASmallerOneDoes) {
   const study::Study s = ShortStudy();
   WorstCaseSettings settings = SmallBudget();
   settings.optimiser.random_comparison = false;
-  study::SizingSpec sizing;
+  search::SizingSpec sizing;
   sizing.margin = 1.2;
   const UncertainSet set = DirectionSet();
   const SizingResult z = SizeWheel(s.simulation, set, sizing, settings, 3, 2);

@@ -33,8 +33,8 @@ RunOutput Simulate(const json& document) {
   const study::Study s = study::LoadStudyFromJson(document, "test");
   const dynamics::Plant plant(s.simulation.plant);
   RunOutput run;
-  run.metrics = sim::Simulate(plant, study::InitialPlantState(s.simulation, plant),
-                              study::MakeControlLaw(s.simulation, plant), s.simulation.settings,
+  run.metrics = sim::Simulate(plant, scenario::InitialPlantState(s.simulation, plant),
+                              scenario::MakeControlLaw(s.simulation, plant), s.simulation.settings,
                               [&run](const sim::TrajectorySample& x) { run.samples.push_back(x); });
   return run;
 }
@@ -60,12 +60,12 @@ TEST(ClosedLoop, ALawUsedForASecondRunStartsItCold) {
   // bit for bit, as a fresh law (what reproducibility and `rerun` rely on).
   const study::Study s = study::LoadStudyFromJson(NominalStudy(), "test");
   const dynamics::Plant plant(s.simulation.plant);
-  const dynamics::PlantState initial = study::InitialPlantState(s.simulation, plant);
-  const sim::ControlLaw reused = study::MakeControlLaw(s.simulation, plant);
+  const dynamics::PlantState initial = scenario::InitialPlantState(s.simulation, plant);
+  const sim::ControlLaw reused = scenario::MakeControlLaw(s.simulation, plant);
   sim::Simulate(plant, initial, reused, s.simulation.settings);
   const sim::RunMetrics second = sim::Simulate(plant, initial, reused, s.simulation.settings);
   const sim::RunMetrics fresh = sim::Simulate(
-      plant, initial, study::MakeControlLaw(s.simulation, plant), s.simulation.settings);
+      plant, initial, scenario::MakeControlLaw(s.simulation, plant), s.simulation.settings);
   ASSERT_TRUE(fresh.captured);
   EXPECT_EQ(second.capture_time, fresh.capture_time);
   EXPECT_EQ(second.peak_wheel_momentum, fresh.peak_wheel_momentum);
@@ -140,14 +140,14 @@ TEST(ClosedLoop, ADwellThatBreaksKeepsItsPeaks) {
 
   const study::Study s = study::LoadStudyFromJson(EverySampleStudy(), "test");
   const dynamics::Plant plant(s.simulation.plant);
-  const sim::ControlLaw sdre = study::MakeControlLaw(s.simulation, plant);
+  const sim::ControlLaw sdre = scenario::MakeControlLaw(s.simulation, plant);
   const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state) {
     control::ControlStep step = sdre(t, state);
     if (std::abs(t - t_kick) < kHalfControlPeriod) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
     return step;
   };
   RunOutput run;
-  run.metrics = sim::Simulate(plant, study::InitialPlantState(s.simulation, plant), kicked,
+  run.metrics = sim::Simulate(plant, scenario::InitialPlantState(s.simulation, plant), kicked,
                               s.simulation.settings,
                               [&run](const sim::TrajectorySample& x) { run.samples.push_back(x); });
   const sim::RunMetrics& m = run.metrics;

@@ -25,10 +25,10 @@ json SaturatingStudy() {
   })");
 }
 
-sim::RunMetrics RunSpec(const study::SimulationSpec& spec) {
+sim::RunMetrics RunSpec(const scenario::SimulationSpec& spec) {
   const dynamics::Plant plant(spec.plant);
-  return sim::Simulate(plant, study::InitialPlantState(spec, plant),
-                       study::MakeControlLaw(spec, plant), spec.settings);
+  return sim::Simulate(plant, scenario::InitialPlantState(spec, plant),
+                       scenario::MakeControlLaw(spec, plant), spec.settings);
 }
 
 constexpr double kHmax = 0.5;
@@ -38,7 +38,7 @@ TEST(WheelMomentumEvents, LiftedRunFirstCrossingIsTheLimitedRunsSaturationTime) 
   const sim::RunMetrics limited = RunSpec(s.simulation);
   ASSERT_TRUE(limited.saturated);
 
-  study::SimulationSpec lifted = s.simulation;
+  scenario::SimulationSpec lifted = s.simulation;
   lifted.plant.limits.wheel_momentum.reset();
   lifted.settings.wheel_momentum_threshold = kHmax;
   const sim::RunMetrics demand = RunSpec(lifted);
@@ -54,7 +54,7 @@ TEST(WheelMomentumEvents, LiftedRunFirstCrossingIsTheLimitedRunsSaturationTime) 
 
 TEST(WheelMomentumEvents, EarlyStopEndsTheRunAtTheFirstCrossing) {
   const study::Study s = study::LoadStudyFromJson(SaturatingStudy(), "test");
-  study::SimulationSpec lifted = s.simulation;
+  scenario::SimulationSpec lifted = s.simulation;
   lifted.plant.limits.wheel_momentum.reset();
   lifted.settings.wheel_momentum_threshold = kHmax;
   const sim::RunMetrics full = RunSpec(lifted);
@@ -73,7 +73,7 @@ TEST(WheelMomentumEvents, UnreachedThresholdChangesNothing) {
   json doc = SaturatingStudy();
   doc["simulation"]["duration_s"] = 20;
   const study::Study s = study::LoadStudyFromJson(doc, "test");
-  study::SimulationSpec spec = s.simulation;
+  scenario::SimulationSpec spec = s.simulation;
   spec.plant.limits.wheel_momentum.reset();
   const sim::RunMetrics plain = RunSpec(spec);
   spec.settings.wheel_momentum_threshold = 100.0;
@@ -105,7 +105,7 @@ TEST(WheelMomentumEvents, ACrossingOnlyInTheConfirmationDwellNeitherStopsNorCoun
   ASSERT_GT(plain.post_capture_peak_wheel_momentum, plain.peak_wheel_momentum);
   const double limit = 0.5 * (plain.peak_wheel_momentum + plain.post_capture_peak_wheel_momentum);
 
-  study::SimulationSpec watched = s.simulation;
+  scenario::SimulationSpec watched = s.simulation;
   watched.settings.wheel_momentum_threshold = limit;
   watched.settings.stop_above_wheel_momentum = limit;
   const sim::RunMetrics m = RunSpec(watched);
@@ -125,7 +125,7 @@ TEST(WheelMomentumEvents, ACrossingBeforeCaptureStillStopsTheRun) {
   ASSERT_TRUE(plain.captured) << plain.message;
   // Just below the peak until capture: crossed in the approach.
   const double limit = plain.peak_wheel_momentum * (1.0 - 1e-4);
-  study::SimulationSpec watched = s.simulation;
+  scenario::SimulationSpec watched = s.simulation;
   watched.settings.wheel_momentum_threshold = limit;
   const sim::RunMetrics full = RunSpec(watched);
   EXPECT_TRUE(full.captured);
@@ -145,10 +145,10 @@ TEST(WheelMomentumEvents, ACrossingInADwellThatBreaksStopsTheRun) {
   // confirms: the crossing was part of the approach and the run stops, at the crossing.
   const study::Study s = study::LoadStudyFromJson(CapturingStudy(), "test");
   const dynamics::Plant plant(s.simulation.plant);
-  const dynamics::PlantState initial = study::InitialPlantState(s.simulation, plant);
+  const dynamics::PlantState initial = scenario::InitialPlantState(s.simulation, plant);
   std::vector<sim::TrajectorySample> samples;
   const sim::RunMetrics plain =
-      sim::Simulate(plant, initial, study::MakeControlLaw(s.simulation, plant), s.simulation.settings,
+      sim::Simulate(plant, initial, scenario::MakeControlLaw(s.simulation, plant), s.simulation.settings,
                     [&samples](const sim::TrajectorySample& x) { samples.push_back(x); });
   ASSERT_TRUE(plain.captured) << plain.message;
   const double t_c = plain.capture_time;
@@ -160,10 +160,10 @@ TEST(WheelMomentumEvents, ACrossingInADwellThatBreaksStopsTheRun) {
   ASSERT_GT(early_dwell_peak, plain.peak_wheel_momentum);
   const double limit = 0.5 * (plain.peak_wheel_momentum + early_dwell_peak);
 
-  study::SimulationSpec watched = s.simulation;
+  scenario::SimulationSpec watched = s.simulation;
   watched.settings.wheel_momentum_threshold = limit;
   watched.settings.stop_above_wheel_momentum = limit;
-  const sim::ControlLaw sdre = study::MakeControlLaw(watched, plant);
+  const sim::ControlLaw sdre = scenario::MakeControlLaw(watched, plant);
   const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state) {
     control::ControlStep step = sdre(t, state);
     if (std::abs(t - t_kick) < 0.05) step.command.F_C += Vector3d(20.0, 0.0, 0.0);

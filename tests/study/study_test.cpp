@@ -15,7 +15,7 @@ using nlohmann::json;
 TEST(Study, DefaultsAreModelMdTableOne) {
   const Study s = LoadStudyFromJson(json::parse(R"({"schema_version": 1, "kind": "simulation"})"),
                                     "minimal.json");
-  const SimulationSpec& spec = s.simulation;
+  const scenario::SimulationSpec& spec = s.simulation;
   EXPECT_DOUBLE_EQ(spec.plant.orbit.semi_major_axis, 6378137.0 + 750e3);
   EXPECT_DOUBLE_EQ(spec.plant.orbit.eccentricity, 0.03);
   EXPECT_DOUBLE_EQ(spec.plant.orbit.inclination, 70.0 * kDegToRad);

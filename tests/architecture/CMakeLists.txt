@@ -1,0 +1,10 @@
+# The folder graph of src/ follows the layer order the build declares (no upward arrow, no cycle).
+add_test(NAME architecture_layers_test
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DLAYERS=${TUMBLEDOCK_LAYERS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+# The check can fail: a fixture whose low layer includes its high one must be rejected.
+add_test(NAME architecture_layers_rejects_upward_include_test
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/upward
+          "-DLAYERS=low;high" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(architecture_layers_rejects_upward_include_test PROPERTIES
+  PASS_REGULAR_EXPRESSION "src/low/low.h:3: includes high/, a layer above low")

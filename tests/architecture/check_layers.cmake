@@ -1,0 +1,68 @@
+# Checks the folder graph of src/ against the layer order the build declares (TUMBLEDOCK_LAYERS in
+# the top-level CMakeLists.txt): every `#include "<folder>/..."` and every `tumbledock::<folder>`
+# link of a folder must name the folder itself or one before it in the list. A folder missing from
+# the list, an upward arrow or a cycle (which needs an upward arrow) fails, naming file and line.
+#   cmake -DSOURCE_DIR=<dir holding src/> "-DLAYERS=core;math;..." -P check_layers.cmake
+if(NOT SOURCE_DIR OR NOT LAYERS)
+  message(FATAL_ERROR "usage: cmake -DSOURCE_DIR=... -DLAYERS=a;b;c -P check_layers.cmake")
+endif()
+
+set(violations "")
+set(checked_includes 0)
+file(GLOB folders LIST_DIRECTORIES true RELATIVE ${SOURCE_DIR}/src ${SOURCE_DIR}/src/*)
+foreach(folder IN LISTS folders)
+  if(NOT IS_DIRECTORY ${SOURCE_DIR}/src/${folder})
+    continue()
+  endif()
+  list(FIND LAYERS ${folder} rank)
+  if(rank EQUAL -1)
+    string(APPEND violations "src/${folder}/: a folder the layer list does not declare\n")
+    continue()
+  endif()
+  file(GLOB_RECURSE files ${SOURCE_DIR}/src/${folder}/*.h ${SOURCE_DIR}/src/${folder}/*.cpp
+       ${SOURCE_DIR}/src/${folder}/*.h.in ${SOURCE_DIR}/src/${folder}/CMakeLists.txt)
+  foreach(file IN LISTS files)
+    file(STRINGS ${file} lines)
+    file(RELATIVE_PATH shown ${SOURCE_DIR} ${file})
+    set(number 0)
+    foreach(line IN LISTS lines)
+      math(EXPR number "${number} + 1")
+      set(target "")
+      if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"([A-Za-z0-9_]+)/")
+        set(target ${CMAKE_MATCH_1})
+        math(EXPR checked_includes "${checked_includes} + 1")
+      endif()
+      if(target STREQUAL "")
+        # Links: every tumbledock::<folder> named on the line (CMake files only).
+        if(file MATCHES "CMakeLists.txt$")
+          string(REGEX MATCHALL "tumbledock::[a-z0-9_]+" links "${line}")
+          foreach(link IN LISTS links)
+            string(REPLACE "tumbledock::" "" name ${link})
+            list(FIND LAYERS ${name} linked)
+            if(linked GREATER rank)
+              string(APPEND violations
+                     "${shown}:${number}: links ${link}, a layer above ${folder}\n")
+            endif()
+          endforeach()
+        endif()
+        continue()
+      endif()
+      list(FIND LAYERS ${target} target_rank)
+      if(target_rank EQUAL -1)
+        continue()  # a library's own folder layout (e.g. <valijson/...>, <Eigen/...>) or generated
+      endif()
+      if(target_rank GREATER rank)
+        string(APPEND violations
+               "${shown}:${number}: includes ${target}/, a layer above ${folder}\n")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(checked_includes EQUAL 0)
+  message(FATAL_ERROR "no #include of a src/ folder found under ${SOURCE_DIR}/src: wrong folder?")
+endif()
+if(NOT violations STREQUAL "")
+  message(FATAL_ERROR "upward arrows (layer order: ${LAYERS}):\n${violations}")
+endif()
+message(STATUS "layers ok: ${checked_includes} includes of src/ folders, all downward or within")
