@@ -8,8 +8,9 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(valijson CONFIG REQUIRED)
 find_package(Boost 1.74 CONFIG REQUIRED)
 find_package(LAPACK REQUIRED)
-find_library(LAPACKE_LIBRARY NAMES lapacke REQUIRED)
-find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+# LAPACKE and Random123 have no CMake package: cmake/FindLAPACKE.cmake, cmake/FindRandom123.cmake.
+find_package(LAPACKE MODULE REQUIRED)
+find_package(Random123 MODULE REQUIRED)
 if(TUMBLEDOCK_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)
@@ -21,10 +22,12 @@ if(TUMBLEDOCK_BUILD_BENCH)
   find_package(benchmark CONFIG REQUIRED)
 endif()
 
+# The libraries link these two through tumbledock::lapacke and tumbledock::random123, which are
+# exported with them (cmake/tumbledockConfig.cmake.in finds the packages again for the users).
 add_library(tumbledock_lapacke INTERFACE)
-target_link_libraries(tumbledock_lapacke INTERFACE ${LAPACKE_LIBRARY} LAPACK::LAPACK)
+target_link_libraries(tumbledock_lapacke INTERFACE LAPACKE::LAPACKE)
 add_library(tumbledock::lapacke ALIAS tumbledock_lapacke)
 
 add_library(tumbledock_random123 INTERFACE)
-target_include_directories(tumbledock_random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
+target_link_libraries(tumbledock_random123 INTERFACE Random123::Random123)
 add_library(tumbledock::random123 ALIAS tumbledock_random123)
