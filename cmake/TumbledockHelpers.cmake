@@ -9,15 +9,80 @@ function(tumbledock_target_defaults target)
   endif()
 endfunction()
 
+include(GNUInstallDirs)
+# The installed package (cmake/TumbledockPackage.cmake): headers under include/tumbledock, as the
+# sources include them ("sim/simulation.h"); libraries in the export set tumbledockTargets.
+set(TUMBLEDOCK_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/tumbledock)
+
 # tumbledock_add_library(name SOURCES ... DEPS ...): library tumbledock_<name>, alias tumbledock::<name>.
+# The library is installed and exported as tumbledock::<name> with nothing more to write: its
+# folder's headers (every *.h of the calling folder, installed once per folder), and the headers
+# of its include directories inside the build tree (configure_file or build-time generated), at
+# their path relative to that directory.
 function(tumbledock_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(tumbledock_${name} ${ARG_SOURCES})
   add_library(tumbledock::${name} ALIAS tumbledock_${name})
   target_include_directories(tumbledock_${name} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${TUMBLEDOCK_INSTALL_INCLUDEDIR}>)
+  # The headers are C++20: a user of the installed package compiles them as such.
+  target_compile_features(tumbledock_${name} PUBLIC cxx_std_20)
   target_link_libraries(tumbledock_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   tumbledock_target_defaults(tumbledock_${name})
+  # A library outside src/ (test support) is not part of the package.
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  if(folder STREQUAL "" OR folder MATCHES "^\\.\\.")
+    return()
+  endif()
+  tumbledock_install_library(tumbledock_${name} ${name})
+  tumbledock_install_folder_headers(${folder})
+  # Generated include directories are usually added after this call (they name the target):
+  # look at them when the folder's CMakeLists.txt is done.
+  cmake_language(EVAL CODE
+    "cmake_language(DEFER CALL tumbledock_install_generated_headers [[tumbledock_${name}]])")
+endfunction()
+
+# tumbledock_install_library(target export_name): into lib/ and the export set, as tumbledock::<export_name>.
+function(tumbledock_install_library target export_name)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  install(TARGETS ${target} EXPORT tumbledockTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# The *.h of the calling folder into include/tumbledock/<folder> (its path below src/). Globbed
+# for install only (the build lists its sources); CONFIGURE_DEPENDS notices a header added or
+# removed.
+function(tumbledock_install_folder_headers folder)
+  get_property(done DIRECTORY PROPERTY TUMBLEDOCK_HEADERS_INSTALLED)
+  if(done)
+    return()
+  endif()
+  set_property(DIRECTORY PROPERTY TUMBLEDOCK_HEADERS_INSTALLED TRUE)
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  install(FILES ${headers} DESTINATION ${TUMBLEDOCK_INSTALL_INCLUDEDIR}/${folder})
+endfunction()
+
+# The headers under the target's include directories that lie in the build tree (such as
+# build/src/report/generated for "report/build_info.h"), each directory once.
+function(tumbledock_install_generated_headers target)
+  get_target_property(dirs ${target} INCLUDE_DIRECTORIES)
+  get_target_property(interface_dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  foreach(dir IN LISTS dirs interface_dirs)
+    string(REGEX REPLACE "^\\$<BUILD_INTERFACE:(.*)>$" "\\1" dir "${dir}")
+    if(dir MATCHES "\\$<" OR NOT IS_ABSOLUTE "${dir}")
+      continue()
+    endif()
+    cmake_path(IS_PREFIX PROJECT_BINARY_DIR "${dir}" NORMALIZE in_build_tree)
+    get_property(done GLOBAL PROPERTY TUMBLEDOCK_GENERATED_INSTALLED)
+    if(in_build_tree AND NOT dir IN_LIST done)
+      set_property(GLOBAL APPEND PROPERTY TUMBLEDOCK_GENERATED_INSTALLED "${dir}")
+      install(DIRECTORY ${dir}/ DESTINATION ${TUMBLEDOCK_INSTALL_INCLUDEDIR}
+        OPTIONAL FILES_MATCHING PATTERN "*.h" PATTERN CMakeFiles EXCLUDE)
+    endif()
+  endforeach()
 endfunction()
 
 # tumbledock_add_test(name SOURCES ... DEPS ...): one GoogleTest executable registered with ctest.
