@@ -39,3 +39,6 @@ endif()
 if(TUMBLEDOCK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The installable, exported package (find_package(tumbledock)): cmake/TumbledockPackage.cmake.
+include(TumbledockPackage)
