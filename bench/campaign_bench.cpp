@@ -30,7 +30,9 @@ void BM_SphericalMonteCarlo(benchmark::State& state) {
       std::filesystem::temp_directory_path() / ("tumbledock-campaign-bench-" + std::to_string(threads));
   std::filesystem::create_directories(dir);
   const analysis::CaseSampler sampler(s.campaign);
-  const analysis::CaseFunction run_case = study::MakeCaseFunction(s);
+  const analysis::CaseFunction run_case = [&s](const scenario::CaseParameters& parameters) {
+    return scenario::RunCaseAt(s.simulation, parameters, s.assumed_misalignment_follows_true);
+  };
   analysis::CampaignOptions options;
   options.directory = dir.string();
   options.threads = threads;

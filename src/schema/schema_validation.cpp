@@ -42,6 +42,50 @@ void PointAtUnknownKey(std::string* pointer, std::string* message) {
   *message = "unknown key \"" + key + "\" (not part of the schema; check its spelling)";
 }
 
+/// The subschema a document pointer lands on (following properties, additionalProperties, items
+/// and local "$ref"s), or nullptr when the path leaves what a plain walk can follow.
+const json* SubschemaAt(const json& root, const std::string& pointer) {
+  const auto deref = [&](const json* node) {
+    for (int hops = 0; node != nullptr && node->is_object() && node->contains("$ref") && hops < 8;
+         ++hops) {
+      const std::string ref = (*node)["$ref"].get<std::string>();
+      if (ref.rfind("#", 0) != 0) return static_cast<const json*>(nullptr);
+      const json::json_pointer target(ref.substr(1));
+      node = root.contains(target) ? &root.at(target) : nullptr;
+    }
+    return node;
+  };
+  std::vector<std::string> tokens;
+  for (json::json_pointer p(pointer); !p.empty(); p.pop_back()) tokens.insert(tokens.begin(), p.back());
+  const json* node = deref(&root);
+  for (const std::string& token : tokens) {
+    if (node == nullptr || !node->is_object()) return nullptr;
+    if (node->contains("properties") && (*node)["properties"].contains(token)) {
+      node = &(*node)["properties"][token];
+    } else if (node->contains("additionalProperties") && (*node)["additionalProperties"].is_object()) {
+      node = &(*node)["additionalProperties"];
+    } else if (node->contains("items") && (*node)["items"].is_object()) {
+      node = &(*node)["items"];
+    } else {
+      return nullptr;
+    }
+    node = deref(node);
+  }
+  return node;
+}
+
+/// An enum mismatch names the value given and the values allowed.
+void NameEnumValues(const json& schema, const json& document, const std::string& pointer,
+                    std::string* message) {
+  if (message->find("Failed to match against any enum values") != 0) return;
+  const json* sub = SubschemaAt(schema, pointer);
+  const json::json_pointer at(pointer);
+  if (sub == nullptr || !sub->contains("enum") || !document.contains(at)) return;
+  std::string allowed;
+  for (const json& v : (*sub)["enum"]) allowed += (allowed.empty() ? "" : ", ") + v.dump();
+  *message = "got " + document.at(at).dump() + ", expected one of: " + allowed;
+}
+
 }  // namespace
 
 // The texts are part of the binary, so a parse failure is a build bug (caught by the tests).
@@ -73,6 +117,7 @@ std::vector<ConfigIssue> ValidateWithSchema(const json& document, const json& sc
     std::string pointer = PointerFromContext(error.context);
     std::string message = error.description;
     PointAtUnknownKey(&pointer, &message);
+    NameEnumValues(schema, document, pointer, &message);
     // valijson also reports each enclosing object/schema that failed: keep the leaves.
     if (message.find("Failed to validate against schema associated with property") == 0 ||
         message.find("Failed to validate item #") == 0 ||

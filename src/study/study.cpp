@@ -12,20 +12,6 @@
 
 namespace tumbledock::study {
 
-const char* ToString(StudyKind kind) {
-  switch (kind) {
-    case StudyKind::kSimulation: return "simulation";
-    case StudyKind::kMonteCarlo: return "montecarlo";
-    case StudyKind::kSweep: return "sweep";
-    case StudyKind::kFeasibility: return "feasibility";
-    case StudyKind::kWorstCase: return "worstcase";
-    case StudyKind::kDesign: return "design";
-    case StudyKind::kSizing: return "sizing";
-    case StudyKind::kBoundary: return "boundary";
-  }
-  return "unknown";
-}
-
 Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file) {
   if (!document.is_object()) {
     throw ConfigError(file, "", "expected a JSON object (a study), got " +
@@ -44,17 +30,8 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
                                            std::to_string(kStudySchemaVersion) + ", got " +
                                            std::to_string(version));
   }
-  const std::string kind =
-      reader.Choice("/kind", "simulation", {"simulation", "montecarlo", "sweep", "feasibility",
-                                               "worstcase", "design", "sizing", "boundary"});
-  study.kind = kind == "montecarlo"    ? StudyKind::kMonteCarlo
-               : kind == "sweep"       ? StudyKind::kSweep
-               : kind == "feasibility" ? StudyKind::kFeasibility
-               : kind == "worstcase"   ? StudyKind::kWorstCase
-               : kind == "design"      ? StudyKind::kDesign
-               : kind == "sizing"      ? StudyKind::kSizing
-               : kind == "boundary"    ? StudyKind::kBoundary
-                                       : StudyKind::kSimulation;
+  study.kind = KindNamed(reader.Choice("/kind", "simulation", KindNames()))
+                   .value_or(StudyKind::kSimulation);  // an unknown name is an issue already
   const std::string stem = file.empty() ? "study" : std::filesystem::path(file).stem().string();
   study.name = reader.String("/name", stem);
   if (const std::string problem = StudyNameProblem(study.name); !problem.empty()) {
@@ -120,15 +97,6 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
 boundary::BoundaryJob Study::BoundaryJob() const {
   return boundary::BoundaryJob{name, seed, simulation, search, boundary,
                                assumed_misalignment_follows_true};
-}
-
-analysis::CaseFunction MakeCaseFunction(const Study& study) {
-  // Captured by value: each call copies the base spec, so threads share nothing mutable.
-  const scenario::SimulationSpec base = study.simulation;
-  const bool follows = study.assumed_misalignment_follows_true;
-  return [base, follows](const scenario::CaseParameters& parameters) {
-    return scenario::RunCaseAt(base, parameters, follows);
-  };
 }
 
 Study LoadStudy(const std::string& path) { return LoadStudyFromJson(schema::ReadJsonFile(path), path); }

@@ -1,0 +1,102 @@
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "analysis/campaign.h"
+#include "app/commands.h"
+#include "app/kind_runners.h"
+#include "core/error.h"
+#include "report/report_writer.h"
+#include "scenario/case_parameters.h"
+
+namespace tumbledock::app {
+
+namespace fs = std::filesystem;
+
+int Rerun(const RerunOptions& options) {
+  report::Provenance provenance;
+  provenance.start = std::chrono::system_clock::now();
+  const std::string study_path = (fs::path(options.campaign_dir) / analysis::kStudyCopyFile).string();
+  if (!fs::exists(study_path)) {
+    throw ConfigError(options.campaign_dir, "",
+                      "not a campaign folder: " + study_path + " does not exist");
+  }
+  const study::Study campaign = study::LoadStudy(study_path);
+  if (!campaign.IsCampaign()) {
+    throw ConfigError(study_path, "/kind", "rerun needs a montecarlo or sweep study");
+  }
+  if (options.case_index < 0 || options.case_index >= campaign.campaign.cases) {
+    throw ConfigError(study_path, "/campaign/cases",
+                      "case " + std::to_string(options.case_index) + " does not exist: the "
+                      "campaign has cases 0.." + std::to_string(campaign.campaign.cases - 1));
+  }
+  const analysis::CaseSampler sampler(campaign.campaign);
+  const scenario::CaseParameters parameters = sampler.Case(options.case_index);
+  study::Study single = campaign;
+  single.name = campaign.name + "-case-" + std::to_string(options.case_index);
+  single.simulation = scenario::ApplyCaseParameters(campaign.simulation, parameters,
+                                                 campaign.assumed_misalignment_follows_true);
+
+  // The stored record of this case, if the campaign got that far.
+  nlohmann::json stored = nullptr;
+  std::string stored_line;
+  {
+    std::ifstream in(fs::path(options.campaign_dir) / analysis::kJournalFile);
+    std::string line;
+    while (std::getline(in, line)) {
+      const std::optional<analysis::CaseRecord> r = analysis::ParseRecord(line);
+      if (r && r->index == options.case_index) {
+        stored_line = line;
+        stored = nlohmann::json::parse(line);
+        break;
+      }
+    }
+  }
+  const std::string dir = options.out_dir.empty()
+                              ? (fs::path(options.campaign_dir) /
+                                 ("case-" + std::to_string(options.case_index))).string()
+                              : options.out_dir;
+  fs::create_directories(dir);
+  provenance.study_file = study_path;
+  provenance.seed = campaign.seed;
+  provenance.threads = 1;
+
+  // Run once to learn the metrics, then write the report with the comparison.
+  RunOptions run_options;
+  run_options.quiet = options.quiet;
+  sim::RunMetrics metrics;
+  scenario::CaseOutcome outcome;
+  // The record the rerun would have written, for a byte comparison with the stored one.
+  int code = RunSimulation(single, dir, run_options, provenance, nullptr, &metrics);
+  outcome.metrics = metrics;
+  outcome.wheel_momentum_limit = single.simulation.plant.limits.wheel_momentum;
+  const analysis::CaseRecord record = analysis::MakeRecord(parameters, outcome);
+  const nlohmann::json record_json = nlohmann::json::parse(record.line);
+  nlohmann::json campaign_case{{"source", options.campaign_dir},
+                               {"index", options.case_index},
+                               {"parameters", record_json["parameters"]},
+                               {"record", stored.is_object() ? stored : record_json}};
+  if (stored.is_object()) campaign_case["matches_record"] = stored_line == record.line;
+  // Rewrite report.json with the campaign case (the figures and trajectory are already there).
+  const std::string report_path = (fs::path(dir) / "report.json").string();
+  std::ifstream report_in(report_path);
+  nlohmann::json report_json = nlohmann::json::parse(report_in);
+  report_in.close();
+  nlohmann::json result = report_json["result"];
+  result["campaign_case"] = campaign_case;
+  provenance.end = std::chrono::system_clock::now();
+  report::WriteReport(dir, "simulation", campaign.resolved, provenance, result);
+  if (!options.quiet) {
+    std::cerr << single.name << ": "
+              << (stored.is_object() ? (stored_line == record.line ? "matches its record"
+                                                                    : "DIFFERS from its record")
+                                     : "no stored record to compare with")
+              << "\n";
+  }
+  WriteHumanReport(dir, options.quiet);
+  if (stored.is_object() && stored_line != record.line) return kExitFailure;
+  return code;
+}
+
+}  // namespace tumbledock::app

@@ -1,0 +1,113 @@
+// The table of study kinds and the section rules it implies: each kind parses from its name, reads
+// exactly its sections, and a section another kind owns is an issue at that section's pointer.
+#include "study/study_kinds.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "study/study.h"
+
+namespace tumbledock::study {
+namespace {
+
+using nlohmann::json;
+
+/// The smallest valid content of each optional section (what a kind that reads it needs).
+json Section(const std::string& section) {
+  if (section == "campaign") {
+    return json::parse(R"({"cases": 2, "parameters": {"misalignment_mm":
+                           {"distribution": "uniform", "min": 0, "max": 1}}})");
+  }
+  if (section == "search") {
+    return json::parse(R"({"uncertain": {"debris_spin_direction": {"range": "sphere"}},
+                           "optimiser": {"max_evaluations": 30, "local_algorithm": "none",
+                                         "random_comparison": false}})");
+  }
+  if (section == "boundary") {
+    return json::parse(R"({"coordinates": {"misalignment_mm": {"min": 0, "max": 1, "points": 2}},
+                           "fit": {"model": "polynomial", "degree": 1, "cv_folds": 0}})");
+  }
+  return json::parse(R"({"requirements": {"capture_time_max_s": 600}})");
+}
+
+bool Reads(const StudyKindInfo& k, const std::string& section) {
+  if (section == "campaign") return k.campaign;
+  if (section == "search") return k.search;
+  if (section == "boundary") return k.boundary;
+  return k.feasibility;
+}
+
+/// A study of `kind` with the sections it reads (sweeps take a grid instead of a campaign draw).
+json StudyOf(const StudyKindInfo& k) {
+  json doc{{"schema_version", 1}, {"kind", k.name}, {"name", std::string("kinds-") + k.name},
+           {"actuators", {{"wheel_momentum_max_Nms", 1.0}}}};
+  for (const char* section : {"campaign", "search", "boundary", "feasibility"}) {
+    if (Reads(k, section)) doc[section] = Section(section);
+  }
+  if (k.kind == StudyKind::kSweep) {
+    doc["campaign"] = json::parse(R"({"grid": {"misalignment_mm": {"min": 0, "max": 1, "points": 2}}})");
+  }
+  if (k.kind == StudyKind::kDesign) doc["search"]["design"] = json{{"curve_points", 2}};
+  return doc;
+}
+
+TEST(StudyKinds, TableFollowsTheEnumAndNamesAreUnique) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < StudyKinds().size(); ++i) {
+    const StudyKindInfo& k = StudyKinds()[i];
+    EXPECT_EQ(static_cast<std::size_t>(k.kind), i) << k.name;
+    EXPECT_TRUE(names.insert(k.name).second) << "duplicate kind name " << k.name;
+    EXPECT_EQ(KindNamed(k.name), k.kind);
+    EXPECT_STREQ(ToString(k.kind), k.name);
+  }
+  EXPECT_FALSE(KindNamed("Simulation").has_value()) << "names are case-sensitive";
+  EXPECT_FALSE(KindNamed("").has_value());
+}
+
+TEST(StudyKinds, EveryKindLoadsWithTheSectionsItReads) {
+  for (const StudyKindInfo& k : StudyKinds()) {
+    SCOPED_TRACE(k.name);
+    try {
+      const Study s = LoadStudyFromJson(StudyOf(k), std::string(k.name) + ".json");
+      EXPECT_EQ(s.kind, k.kind);
+      EXPECT_EQ(s.IsCampaign(), k.campaign);
+      EXPECT_EQ(s.resolved.at("kind"), k.name);
+    } catch (const ConfigError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+}
+
+TEST(StudyKinds, ASectionTheKindDoesNotReadIsAnIssueAtItsPointer) {
+  for (const StudyKindInfo& k : StudyKinds()) {
+    for (const char* section : {"campaign", "search", "boundary", "feasibility"}) {
+      if (Reads(k, section)) continue;
+      SCOPED_TRACE(std::string(k.name) + " with /" + section);
+      json doc = StudyOf(k);
+      doc[section] = Section(section);
+      try {
+        LoadStudyFromJson(doc, "extra.json");
+        ADD_FAILURE() << "expected a ConfigError";
+      } catch (const ConfigError& e) {
+        bool found = false;
+        for (const ConfigIssue& i : e.issues()) found = found || i.json_pointer == std::string("/") + section;
+        EXPECT_TRUE(found) << e.what();
+      }
+    }
+  }
+}
+
+TEST(StudyKinds, AnUnknownKindNamesTheKnownOnes) {
+  try {
+    LoadStudyFromJson(json{{"schema_version", 1}, {"kind", "montecarl"}}, "typo.json");
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/kind"), std::string::npos) << what;
+    for (const std::string& name : KindNames()) EXPECT_NE(what.find(name), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace tumbledock::study
