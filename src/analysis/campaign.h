@@ -1,12 +1,11 @@
 #pragma once
-/// The campaign engine: runs the cases of a CampaignDesign across OpenMP threads, streams each
-/// finished case to a journal (DIR/cases.jsonl), resumes an interrupted campaign and keeps the
-/// records for the statistics. The only place OpenMP appears.
+/// A campaign: runs the cases of a CampaignDesign as one batch on the evaluation engine
+/// (engine/batch.h, its threads), streams each finished case to a journal (DIR/cases.jsonl),
+/// resumes an interrupted campaign and keeps the records for the statistics.
 ///
-/// Layering (STYLE.md: analysis sits below study): the engine knows nothing of study files or of
-/// how a parameter changes a simulation. study/ supplies a CaseFunction that maps a case's
-/// parameters onto a copy of the base simulation spec and runs sim::Simulate; the engine owns
-/// the loop, the journal, resume, progress and the statistics.
+/// Layering: a campaign knows nothing of study files. The caller supplies a CaseFunction (the
+/// app: scenario::RunCaseAt, the case's parameters applied to a copy of the base simulation);
+/// this file owns the journal, resume, progress and the statistics.
 ///
 /// Determinism: a case's parameters depend on (seed, index) only (analysis/sampling.h) and a
 /// record holds nothing that depends on threads or timing, so the records are byte-identical for
@@ -68,7 +67,7 @@ std::optional<CaseRecord> ParseRecord(const std::string& line);
 
 struct CampaignOptions {
   std::string directory;       ///< output folder (created by the caller)
-  int threads = 1;             ///< OpenMP threads (≥ 1)
+  int threads = 1;             ///< engine threads (≥ 1)
   bool resume = false;         ///< keep the journal's finished cases, run the missing ones
   std::string study_text;      ///< the resolved study (stored; compared on resume)
   bool quiet = false;          ///< no progress on stderr

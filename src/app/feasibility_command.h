@@ -1,6 +1,6 @@
 #pragma once
-/// `tumbledock run` for a feasibility study (kind feasibility, study/feasibility_spec.h): runs
-/// each part (cli/feasibility_parts.h) as its own study kind into DIR/<part>/ (a full report
+/// `tumbledock run` for a feasibility study (kind feasibility, feasibility/feasibility_settings.h): runs
+/// each part (app/feasibility_parts.h) as its own study kind into DIR/<part>/ (a full report
 /// there: report.json, report.html, figures), the searches warm-started from the campaign's
 /// worst cases over their set; reads every run of every part back into one body of evidence
 /// (feasibility/evidence.h, written to DIR/evidence.jsonl) and computes from it the requirement

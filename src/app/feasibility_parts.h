@@ -1,7 +1,7 @@
 #pragma once
 /// The parts of a feasibility study (nominal, montecarlo, worstcase, boundary, sizing): which
 /// kind each runs, the study it runs (PartStudyJson) and the key numbers its report.json gives
-/// the composite report (Summary). src/cli/feasibility_command.cpp runs them in this order.
+/// the composite report (Summary). app/feasibility_command.cpp runs them in this order.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

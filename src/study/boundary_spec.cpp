@@ -178,7 +178,7 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
       r.Integer(v + "/refinement_rounds", 2, Bounds{0.0, std::nullopt, 10.0}));
   {
     // Defaults scale with the inner search's dimension: the check must search at least as hard
-    // per coordinate as an adequate inner search (study/search_spec.h).
+    // per coordinate as an adequate inner search (search/search_settings.h).
     const long dims = std::max(1, inner.uncertain.Dimensions());
     const std::string at = v + "/independent";
     b.verification.independent_samples =

@@ -67,7 +67,7 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   }
   if (study.kind == StudyKind::kFeasibility && reader.Has("/boundary")) {
     // The feasibility's boundary part searches the shared set without what the boundary fixes
-    // (the spin magnitude and its coordinates): cli/feasibility_command.cpp removes them.
+    // (the spin magnitude and its coordinates): app/feasibility_parts.cpp removes them.
     search::SearchSpec inner = study.search;
     std::erase_if(inner.uncertain.parameters, [&](const search::SearchParameter& p) {
       return p.name == "debris_spin_deg_s" || reader.Has("/boundary/coordinates/" + p.name);

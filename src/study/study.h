@@ -29,7 +29,7 @@ struct Study {
   analysis::CampaignDesign campaign;  ///< montecarlo and sweep; feasibility: its Monte Carlo
   feasibility::FeasibilitySpec feasibility;     ///< feasibility only
   search::SearchSpec search;                ///< worstcase, design and sizing; boundary: its inner search
-  boundary::BoundarySpec boundary;            ///< boundary only (study/boundary_spec.h)
+  boundary::BoundarySpec boundary;            ///< boundary only (boundary/boundary_settings.h)
   /// No control/sdre/assumed_misalignment given: each case's controller believes its true one.
   bool assumed_misalignment_follows_true = true;
   /// A search kind (worstcase, design, sizing): its own search, not an inner one.

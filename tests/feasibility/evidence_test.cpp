@@ -7,7 +7,7 @@
 #include "feasibility/quality.h"
 #include "feasibility/requirement_table.h"
 #include "feasibility/wheel_recommendation.h"
-#include "study/search_spec.h"
+#include "search/search_settings.h"
 
 namespace tumbledock::feasibility {
 namespace {
