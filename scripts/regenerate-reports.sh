@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
-# Regenerates every committed report under reports/ from the studies (needs a build).
+# Regenerates every committed report under reports/ from the studies (needs a build). The list
+# of studies is scripts/report-studies.txt (shared with scripts/check-reports.sh, which checks
+# that they reproduce).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
-for study in uncontrolled-drift paper-nominal paper-cylinder-nominal \
-             paper-spherical-montecarlo paper-cylinder-montecarlo paper-inertia-ratio-sweep \
-             feasibility-paper-debris \
-             worstcase-spherical worstcase-cylinder design-r sizing-paper-debris \
-             paper-acceptable-area boundary-cylinder; do
+mapfile -t studies < <(awk '!/^#/ && NF {print $1}' "$root/scripts/report-studies.txt")
+for study in "${studies[@]}"; do
   # Relative paths: a report records its study file, which must not name this machine's clone.
   start=$SECONDS
   (cd "$root" && build/tumbledock run "studies/$study.json" --out "reports/$study" --quiet)
