@@ -12,6 +12,7 @@ add_subdirectory(report)
 add_subdirectory(schemas)
 add_subdirectory(boundary)
 add_subdirectory(search)
+add_subdirectory(app)
 add_subdirectory(reports)
 add_subdirectory(architecture)
 

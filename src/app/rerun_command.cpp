@@ -5,9 +5,8 @@
 
 #include "analysis/campaign.h"
 #include "app/commands.h"
-#include "app/kind_runners.h"
+#include "app/run_job.h"
 #include "core/error.h"
-#include "report/report_writer.h"
 #include "scenario/case_parameters.h"
 
 namespace tumbledock::app {
@@ -33,10 +32,9 @@ int Rerun(const RerunOptions& options) {
   }
   const analysis::CaseSampler sampler(campaign.campaign);
   const scenario::CaseParameters parameters = sampler.Case(options.case_index);
-  study::Study single = campaign;
-  single.name = campaign.name + "-case-" + std::to_string(options.case_index);
-  single.simulation = scenario::ApplyCaseParameters(campaign.simulation, parameters,
-                                                 campaign.assumed_misalignment_follows_true);
+  const std::string name = campaign.name + "-case-" + std::to_string(options.case_index);
+  const study::SimulationJob job{scenario::ApplyCaseParameters(
+      campaign.simulation, parameters, campaign.assumed_misalignment_follows_true)};
 
   // The stored record of this case, if the campaign got that far.
   nlohmann::json stored = nullptr;
@@ -62,15 +60,16 @@ int Rerun(const RerunOptions& options) {
   provenance.seed = campaign.seed;
   provenance.threads = 1;
 
-  // Run once to learn the metrics, then write the report with the comparison.
-  RunOptions run_options;
-  run_options.quiet = options.quiet;
-  sim::RunMetrics metrics;
+  // Run, compare the record it makes with the stored one, then write the report with both.
+  RunContext context;
+  context.directory = dir;
+  context.label = name;
+  context.quiet = options.quiet;
+  const scenario::SimulationRun run = Run(job, context);
   scenario::CaseOutcome outcome;
+  outcome.metrics = run.metrics;
+  outcome.wheel_momentum_limit = job.simulation.plant.limits.wheel_momentum;
   // The record the rerun would have written, for a byte comparison with the stored one.
-  int code = RunSimulation(single, dir, run_options, provenance, nullptr, &metrics);
-  outcome.metrics = metrics;
-  outcome.wheel_momentum_limit = single.simulation.plant.limits.wheel_momentum;
   const analysis::CaseRecord record = analysis::MakeRecord(parameters, outcome);
   const nlohmann::json record_json = nlohmann::json::parse(record.line);
   nlohmann::json campaign_case{{"source", options.campaign_dir},
@@ -78,17 +77,13 @@ int Rerun(const RerunOptions& options) {
                                {"parameters", record_json["parameters"]},
                                {"record", stored.is_object() ? stored : record_json}};
   if (stored.is_object()) campaign_case["matches_record"] = stored_line == record.line;
-  // Rewrite report.json with the campaign case (the figures and trajectory are already there).
-  const std::string report_path = (fs::path(dir) / "report.json").string();
-  std::ifstream report_in(report_path);
-  nlohmann::json report_json = nlohmann::json::parse(report_in);
-  report_in.close();
-  nlohmann::json result = report_json["result"];
-  result["campaign_case"] = campaign_case;
   provenance.end = std::chrono::system_clock::now();
-  report::WriteReport(dir, "simulation", campaign.resolved, provenance, result);
+  const report::OutputTarget target{dir, "simulation", name, campaign.resolved, provenance};
+  const report::Written written =
+      report::WriteOutputs(target, job, run, nlohmann::json{{"campaign_case", campaign_case}});
+  if (!written.warning.empty()) std::cerr << "warning: " << written.warning << "\n";
   if (!options.quiet) {
-    std::cerr << single.name << ": "
+    std::cerr << name << ": "
               << (stored.is_object() ? (stored_line == record.line ? "matches its record"
                                                                     : "DIFFERS from its record")
                                      : "no stored record to compare with")
@@ -96,7 +91,7 @@ int Rerun(const RerunOptions& options) {
   }
   WriteHumanReport(dir, options.quiet);
   if (stored.is_object() && stored_line != record.line) return kExitFailure;
-  return code;
+  return kExitSuccess;
 }
 
 }  // namespace tumbledock::app

@@ -3,7 +3,7 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "app/kind_runners.h"
+#include "app/run_job.h"
 #include "core/error.h"
 #include "report/html_report.h"
 #include "study/study.h"
@@ -53,20 +53,25 @@ int Run(const RunOptions& options) {
 
 int RunStudy(const study::Study& s, const std::string& path, const std::string& dir,
              const RunOptions& options) {
-  report::Provenance provenance;
-  provenance.start = std::chrono::system_clock::now();
-  fs::create_directories(dir);
-  provenance.study_file = path;
-  provenance.seed = s.seed;
   const study::StudyKindInfo& kind = study::InfoOf(s.kind);
-  provenance.threads = kind.threaded ? ThreadCount(options.threads) : 1;
   if (options.resume && !kind.resumable) {
     throw ConfigError(path, "/kind", "--resume applies to montecarlo and sweep studies only");
   }
-  int code = kExitFailure;
-  for (const KindRunnerRow& row : KindRunners()) {
-    if (row.kind == s.kind) code = row.run(s, dir, options, provenance);
-  }
+  fs::create_directories(dir);
+  RunContext context;
+  context.directory = dir;
+  context.label = s.name;
+  context.threads = kind.threaded ? ThreadCount(options.threads) : 1;
+  context.quiet = options.quiet;
+  context.resume = options.resume;
+  context.stop_after = options.stop_after;
+  context.study_text = s.resolved.dump();
+  report::OutputTarget target{dir, study::ToString(s.kind), s.name, s.resolved, {}};
+  target.provenance.start = std::chrono::system_clock::now();
+  target.provenance.study_file = path;
+  target.provenance.seed = s.seed;
+  target.provenance.threads = context.threads;
+  const int code = RunJob(s.Job(), target, context);
   if (code == kExitSuccess) WriteHumanReport(dir, options.quiet);
   return code;
 }

@@ -1,6 +1,7 @@
-# The feasibility study's settings, body of evidence (read back from its parts' outputs),
-# requirement table, wheel recommendation and its verification, quality gates and verdict.
+# The feasibility study's settings, body of evidence (from its parts' typed outcomes),
+# requirement table, wheel recommendation and its verification, quality gates, verdict and outcome.
 tumbledock_add_library(feasibility
   SOURCES evidence.cpp requirements.cpp requirement_table.cpp wheel_recommendation.cpp
-          wheel_verification.cpp quality.cpp
-  DEPS tumbledock::scenario tumbledock::core nlohmann_json::nlohmann_json)
+          wheel_verification.cpp quality.cpp part_quality.cpp feasibility_outcome.cpp
+  DEPS tumbledock::boundary tumbledock::search tumbledock::analysis tumbledock::scenario
+       tumbledock::core nlohmann_json::nlohmann_json)

@@ -1,8 +1,6 @@
 #include "feasibility/evidence.h"
 
 #include <cmath>
-#include <fstream>
-#include <stdexcept>
 
 namespace tumbledock::feasibility {
 namespace {
@@ -38,27 +36,6 @@ void Finish(EvidenceRecord* r, bool runaway) {
   if (!r->captured) r->not_captured_reason = NotCapturedReason(r->status, runaway);
 }
 
-template <typename Convert>
-std::vector<EvidenceRecord> ReadJournal(const std::string& path, const Convert& convert) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::vector<EvidenceRecord> out;
-  std::string line;
-  long number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const json::exception& e) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": not JSON: " + e.what());
-    }
-    out.push_back(convert(j));
-  }
-  return out;
-}
-
 }  // namespace
 
 json EvidenceRecord::ToJson() const {
@@ -87,16 +64,21 @@ std::string NotCapturedReason(const std::string& status, bool runaway) {
   return status.empty() ? "unknown" : status;
 }
 
-EvidenceRecord FromSimulationResult(const json& result, const std::string& source,
-                                    bool box_envelope) {
+EvidenceRecord FromRunMetrics(const sim::RunMetrics& m, const std::string& source,
+                              bool box_envelope) {
+  const auto finite = [](double x) { return std::isfinite(x) ? std::optional<double>(x) : std::nullopt; };
   EvidenceRecord r;
   r.source = source;
   r.label = source;
-  r.status = result.value("status", std::string(""));
-  FillFromMetrics(result, box_envelope, &r);
-  if (result.contains("riccati") && result["riccati"].is_object()) {
-    r.riccati_failures = result["riccati"].value("failures", 0L);
-  }
+  r.status = sim::ToString(m.status);
+  r.captured = m.captured;
+  if (r.captured) r.capture_time = finite(m.capture_time);
+  r.peak_wheel_momentum =
+      finite(box_envelope ? m.peak_wheel_momentum_per_wheel : m.peak_wheel_momentum);
+  r.peak_wheel_torque = finite(m.peak_wheel_torque);
+  r.peak_thrust = finite(m.peak_thrust);
+  r.delta_v = finite(m.delta_v);
+  r.riccati_failures = m.riccati_failures;
   Finish(&r, false);
   return r;
 }
@@ -130,19 +112,6 @@ EvidenceRecord FromSearchEvaluation(const json& e, const std::string& source) {
   // The optimiser marks a non-finite objective as failed even when the status does not say so.
   r.numerical_failure = r.numerical_failure || e.value("failed", false);
   return r;
-}
-
-std::vector<EvidenceRecord> ReadCampaignEvidence(const std::string& cases_jsonl,
-                                                 const std::string& source, bool box_envelope) {
-  return ReadJournal(cases_jsonl, [&](const json& j) {
-    return FromCampaignRecord(j, source, box_envelope);
-  });
-}
-
-std::vector<EvidenceRecord> ReadSearchEvidence(const std::string& evaluations_jsonl,
-                                               const std::string& source) {
-  return ReadJournal(evaluations_jsonl,
-                     [&](const json& j) { return FromSearchEvaluation(j, source); });
 }
 
 }  // namespace tumbledock::feasibility

@@ -1,14 +1,14 @@
 #pragma once
-/// The body of evidence of a feasibility study: one record per closed-loop run of its parts, read
-/// back from the parts' own outputs, and the one place the requirement table, the wheel
+/// The body of evidence of a feasibility study: one record per closed-loop run of its parts, from
+/// the parts' typed outcomes (in memory), and the one place the requirement table, the wheel
 /// recommendation and the quality gates take their numbers from.
 ///
 /// Sources and what each record knows (every part runs with the actuator limits lifted, so the
 /// peaks are demands: a limited run equals the lifted one until it first touches a limit):
-///   nominal     nominal/report.json result            all quantities
-///   montecarlo  montecarlo/cases.jsonl, one per case  all quantities
-///   worstcase   worstcase/evaluations.jsonl           wheel momentum and torque, capture
-///   sizing      sizing/evaluations.jsonl              (search points carry no thrust or delta-v)
+///   nominal     the run's metrics                     all quantities
+///   montecarlo  each case's record (cases.jsonl line) all quantities
+///   worstcase   each evaluation (evaluations.jsonl)   wheel momentum and torque, capture
+///   sizing      each evaluation (evaluations.jsonl)   (search points carry no thrust or delta-v)
 /// The boundary part's runs are not evidence of the mission's demand: they sit at spins outside
 /// the mission's set (the boundary searches the spin), keep the envelope on and stop at the first
 /// saturation, and their records carry no capture outcome. They are counted, not used.
@@ -19,6 +19,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "sim/simulation.h"
 
 namespace tumbledock::feasibility {
 
@@ -43,21 +45,14 @@ struct EvidenceRecord {
 /// Riccati solution", "diverged", "runaway (stopped above the wheel-momentum cap)".
 std::string NotCapturedReason(const std::string& status, bool runaway);
 
-/// A simulation report's result (report/simulation_output.h keys).
-EvidenceRecord FromSimulationResult(const nlohmann::json& result, const std::string& source,
-                                    bool box_envelope);
-/// One line of a campaign's cases.jsonl ({index, status, parameters, metrics}).
+/// A run's metrics (the nominal part; a rerun campaign case).
+EvidenceRecord FromRunMetrics(const sim::RunMetrics& metrics, const std::string& source,
+                              bool box_envelope);
+/// One campaign record as its journal line holds it ({index, status, parameters, metrics}).
 EvidenceRecord FromCampaignRecord(const nlohmann::json& record, const std::string& source,
                                   bool box_envelope);
-/// One line of a search's evaluations.jsonl (search::Evaluation with its PointOutcome detail;
-/// peak_demanded_wheel_momentum is already the envelope measure).
+/// One search evaluation as evaluations.jsonl holds it (search::Evaluation with its
+/// PointOutcome detail; peak_demanded_wheel_momentum is already the envelope measure).
 EvidenceRecord FromSearchEvaluation(const nlohmann::json& evaluation, const std::string& source);
-
-/// Every line of a JSONL journal as records, in file order; throws std::runtime_error naming the
-/// file and line when the file cannot be read or a line is not JSON.
-std::vector<EvidenceRecord> ReadCampaignEvidence(const std::string& cases_jsonl,
-                                                 const std::string& source, bool box_envelope);
-std::vector<EvidenceRecord> ReadSearchEvidence(const std::string& evaluations_jsonl,
-                                               const std::string& source);
 
 }  // namespace tumbledock::feasibility

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "boundary/boundary_study.h"
+#include "report/output_target.h"
 
 namespace tumbledock::report {
 
@@ -18,5 +19,9 @@ nlohmann::json BoundaryResultJson(const boundary::BoundaryJob& job, const bounda
 /// (paper Fig. 9). Returns the PNGs written; `warning` receives gnuplot's complaint.
 std::vector<std::string> PlotBoundary(const std::string& directory, const boundary::BoundaryJob& job,
                                       const boundary::BoundaryRun& run, std::string* warning);
+
+/// Kind boundary: the figures and report.json.
+Written WriteOutputs(const OutputTarget& target, const boundary::BoundaryJob& job,
+                     const boundary::BoundaryRun& outcome);
 
 }  // namespace tumbledock::report

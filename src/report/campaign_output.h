@@ -9,6 +9,8 @@
 
 #include "analysis/campaign.h"
 #include "analysis/sampling.h"
+#include "report/output_target.h"
+#include "study/study_job.h"
 
 namespace tumbledock::report {
 
@@ -24,5 +26,10 @@ std::vector<std::string> PlotCampaign(const std::string& directory, const std::s
 /// The `result` object of a campaign report (schemas/report.schema.json, campaign_result).
 nlohmann::json CampaignResultJson(const analysis::CampaignDesign& design,
                                   const analysis::CampaignRun& run, const nlohmann::json& files);
+
+/// Kinds montecarlo and sweep, once every case has a record (the journal cases.jsonl and the
+/// study copy are the campaign's own): the figures and report.json.
+Written WriteOutputs(const OutputTarget& target, const study::CampaignJob& job,
+                     const analysis::CampaignRun& outcome);
 
 }  // namespace tumbledock::report

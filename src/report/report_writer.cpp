@@ -1,5 +1,7 @@
 #include "report/report_writer.h"
 
+#include "report/output_target.h"
+
 #include <filesystem>
 
 #include "core/atomic_file.h"
@@ -21,6 +23,10 @@ void WriteReport(const std::string& directory, const std::string& kind,
   TUMBLEDOCK_CHECK(issues.empty(), "report violates schemas/report.schema.json: " +
                                        FormatIssues(issues));
   WriteFileAtomically(path, report.dump(2) + "\n");
+}
+
+void WriteReport(const OutputTarget& target, const nlohmann::json& result) {
+  WriteReport(target.directory, target.kind, target.resolved_study, target.provenance, result);
 }
 
 }  // namespace tumbledock::report

@@ -1,10 +1,12 @@
 #include "report/simulation_output.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/constants.h"
+#include "report/gnuplot.h"
 
 namespace tumbledock::report {
 namespace {
@@ -115,6 +117,22 @@ nlohmann::json SimulationResultJson(const sim::RunMetrics& m, const dynamics::Ac
         {"capture_time_s", "s"}}},
       {"files", files},
   };
+}
+
+Written WriteOutputs(const OutputTarget& target, const study::SimulationJob& job,
+                     const scenario::SimulationRun& outcome, const nlohmann::json& extra) {
+  namespace fs = std::filesystem;
+  const std::string& dir = target.directory;
+  WriteTrajectoryCsv((fs::path(dir) / "trajectory.csv").string(), outcome.samples);
+  nlohmann::json files{{"trajectory", "trajectory.csv"}};
+  Written out;
+  const std::vector<std::string> figures = PlotSimulation(
+      dir, target.title, job.simulation.plant.limits.wheel_momentum, &out.warning);
+  for (const std::string& f : figures) files[fs::path(f).stem().string()] = f;
+  out.result = SimulationResultJson(outcome.metrics, job.simulation.plant.limits, files);
+  if (extra.is_object()) out.result.update(extra);
+  WriteReport(target, out.result);
+  return out;
 }
 
 }  // namespace tumbledock::report

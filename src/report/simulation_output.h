@@ -6,7 +6,10 @@
 #include <vector>
 
 #include "dynamics/actuators.h"
+#include "report/output_target.h"
+#include "scenario/simulation_run.h"
 #include "sim/simulation.h"
+#include "study/study_job.h"
 
 namespace tumbledock::report {
 
@@ -20,5 +23,11 @@ void WriteTrajectoryCsv(const std::string& path, const std::vector<sim::Trajecto
 nlohmann::json SimulationResultJson(const sim::RunMetrics& metrics,
                                     const dynamics::ActuatorLimits& limits,
                                     const nlohmann::json& files);
+
+/// Kind simulation: trajectory.csv, the figures and report.json. `extra` (an object, or null) is
+/// merged into the result (a rerun campaign case adds its record).
+Written WriteOutputs(const OutputTarget& target, const study::SimulationJob& job,
+                     const scenario::SimulationRun& outcome,
+                     const nlohmann::json& extra = nullptr);
 
 }  // namespace tumbledock::report

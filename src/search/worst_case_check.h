@@ -24,6 +24,14 @@ struct WorstCaseCheck {
   nlohmann::json ToJson() const; ///< summary for report.json (no history)
 };
 
+/// A worst-case study's outcome: the search and its independent check.
+struct CheckedWorstCase {
+  WorstCaseResult found;
+  WorstCaseCheck check;
+  /// A larger point found by the check is the better lower bound of the worst case: reported.
+  const WorstCaseResult& Reported() const { return check.counterexample ? check.search : found; }
+};
+
 /// Runs the check of `found` (a FindWorstCase result over `set` with `settings`); seeded from
 /// `seed` through a stream of its own. Deterministic for any thread count.
 WorstCaseCheck CheckWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,

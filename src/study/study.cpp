@@ -67,7 +67,7 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   }
   if (study.kind == StudyKind::kFeasibility && reader.Has("/boundary")) {
     // The feasibility's boundary part searches the shared set without what the boundary fixes
-    // (the spin magnitude and its coordinates): app/feasibility_parts.cpp removes them.
+    // (the spin magnitude and its coordinates): study/feasibility_parts.cpp removes them.
     search::SearchSpec inner = study.search;
     std::erase_if(inner.uncertain.parameters, [&](const search::SearchParameter& p) {
       return p.name == "debris_spin_deg_s" || reader.Has("/boundary/coordinates/" + p.name);
@@ -97,6 +97,32 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
 boundary::BoundaryJob Study::BoundaryJob() const {
   return boundary::BoundaryJob{name, seed, simulation, search, boundary,
                                assumed_misalignment_follows_true};
+}
+
+search::WorstCaseSettings SearchJob::Settings() const {
+  search::WorstCaseSettings w;
+  w.optimiser = search.optimiser;
+  w.assumed_misalignment_follows_true = assumed_misalignment_follows_true;
+  w.runaway_wheel_momentum = search.runaway_wheel_momentum;
+  w.runaway_factor = search.runaway_factor;
+  w.warm_starts = search.warm_starts;  // /search/warm_starts (study/search_spec.h)
+  return w;
+}
+
+StudyJob Study::Job() const {
+  const SearchJob search_job{seed, simulation, search, assumed_misalignment_follows_true};
+  switch (kind) {
+    case StudyKind::kSimulation: return SimulationJob{simulation};
+    case StudyKind::kMonteCarlo:
+    case StudyKind::kSweep:
+      return CampaignJob{simulation, campaign, assumed_misalignment_follows_true};
+    case StudyKind::kWorstCase: return WorstCaseJob{search_job};
+    case StudyKind::kDesign: return DesignJob{search_job};
+    case StudyKind::kSizing: return SizingJob{search_job};
+    case StudyKind::kBoundary: return BoundaryJob();
+    case StudyKind::kFeasibility: return FeasibilityJob{this};
+  }
+  throw InternalError("Study::Job: unknown kind");
 }
 
 Study LoadStudy(const std::string& path) { return LoadStudyFromJson(schema::ReadJsonFile(path), path); }

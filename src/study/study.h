@@ -11,6 +11,7 @@
 #include "feasibility/feasibility_settings.h"
 #include "scenario/simulation_spec.h"
 #include "search/search_settings.h"
+#include "study/study_job.h"
 #include "study/study_kinds.h"
 
 namespace tumbledock::study {
@@ -36,6 +37,9 @@ struct Study {
   bool IsSearch() const { return InfoOf(kind).search && !InfoOf(kind).boundary; }
   /// What a boundary run needs of this study (kind boundary, and feasibility's boundary part).
   boundary::BoundaryJob BoundaryJob() const;
+  /// The typed job of its kind, from the sections above (study/study_job.h). A feasibility job
+  /// refers to this study, which must outlive it.
+  StudyJob Job() const;
   /// Reads a campaign section (montecarlo, sweep, feasibility's Monte Carlo part).
   bool IsCampaign() const { return InfoOf(kind).campaign; }
 };

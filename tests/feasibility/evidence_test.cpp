@@ -51,16 +51,16 @@ json SearchLine(long index, bool captured, double peak, double torque, const std
 /// at 3.0 with the largest torque.
 std::vector<EvidenceRecord> Evidence() {
   std::vector<EvidenceRecord> e;
-  e.push_back(FromSimulationResult(json{{"status", "ok"},
-                                        {"captured", true},
-                                        {"capture_time_s", 269.1},
-                                        {"peak_wheel_momentum", 2.4},
-                                        {"peak_wheel_momentum_per_wheel", 2.0},
-                                        {"peak_wheel_torque", 0.15},
-                                        {"peak_thrust", 13.0},
-                                        {"delta_v", 40.0},
-                                        {"riccati", {{"failures", 0}}}},
-                                   "nominal", false));
+  sim::RunMetrics nominal;
+  nominal.status = sim::RunStatus::kOk;
+  nominal.captured = true;
+  nominal.capture_time = 269.1;
+  nominal.peak_wheel_momentum = 2.4;
+  nominal.peak_wheel_momentum_per_wheel = 2.0;
+  nominal.peak_wheel_torque = 0.15;
+  nominal.peak_thrust = 13.0;
+  nominal.delta_v = 40.0;
+  e.push_back(FromRunMetrics(nominal, "nominal", false));
   e.push_back(FromCampaignRecord(CampaignLine(0, true, 7.1, 0.18, 15.0, "ok"), "montecarlo", false));
   e.push_back(FromCampaignRecord(CampaignLine(1, false, 19.0, 0.23, 33.0, "not_captured"),
                                  "montecarlo", false));

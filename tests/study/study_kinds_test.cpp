@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <variant>
 
 #include "study/study.h"
 
@@ -76,6 +77,41 @@ TEST(StudyKinds, EveryKindLoadsWithTheSectionsItReads) {
     } catch (const ConfigError& e) {
       ADD_FAILURE() << e.what();
     }
+  }
+}
+
+/// The job alternative each kind must bind to (study/study_job.h), written out here rather than
+/// derived from the table, so a row bound to the wrong job fails.
+std::size_t ExpectedJobIndex(StudyKind kind) {
+  switch (kind) {
+    case StudyKind::kSimulation: return 0;
+    case StudyKind::kMonteCarlo:
+    case StudyKind::kSweep: return 1;
+    case StudyKind::kWorstCase: return 2;
+    case StudyKind::kDesign: return 3;
+    case StudyKind::kSizing: return 4;
+    case StudyKind::kBoundary: return 5;
+    case StudyKind::kFeasibility: return 6;
+  }
+  return std::variant_npos;
+}
+
+TEST(StudyKinds, EachKindBindsToItsJobWithItsSections) {
+  for (const StudyKindInfo& k : StudyKinds()) {
+    SCOPED_TRACE(k.name);
+    const Study s = LoadStudyFromJson(StudyOf(k), std::string(k.name) + ".json");
+    const StudyJob job = s.Job();
+    EXPECT_EQ(job.index(), ExpectedJobIndex(k.kind));
+    if (const auto* c = std::get_if<CampaignJob>(&job)) {
+      EXPECT_EQ(c->campaign.cases, s.campaign.cases);
+      EXPECT_EQ(c->campaign.kind == analysis::CampaignKind::kSweep, k.kind == StudyKind::kSweep);
+    }
+    if (const auto* w = std::get_if<WorstCaseJob>(&job)) {
+      EXPECT_EQ(w->seed, s.seed);
+      EXPECT_EQ(w->search.optimiser.max_evaluations, 30);  // Section("search")
+      EXPECT_EQ(w->Settings().optimiser.max_evaluations, 30);
+    }
+    if (const auto* f = std::get_if<FeasibilityJob>(&job)) EXPECT_EQ(f->study, &s);
   }
 }
 

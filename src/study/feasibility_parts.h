@@ -1,14 +1,14 @@
 #pragma once
 /// The parts of a feasibility study (nominal, montecarlo, worstcase, boundary, sizing): which
-/// kind each runs, the study it runs (PartStudyJson) and the key numbers its report.json gives
-/// the composite report (Summary). app/feasibility_command.cpp runs them in this order.
+/// kind each runs and the study it runs (PartStudyJson), bound like any study
+/// (LoadStudyFromJson). app/run_feasibility.cpp runs them in this order.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "study/study.h"
 
-namespace tumbledock::app {
+namespace tumbledock::study {
 
 struct FeasibilityPart {
   std::string name;
@@ -20,18 +20,15 @@ struct FeasibilityPart {
 };
 
 /// The parts in the order they run (the campaign before the searches it warm-starts).
-std::vector<FeasibilityPart> FeasibilityParts(const study::Study& study);
+std::vector<FeasibilityPart> FeasibilityParts(const Study& study);
 
 /// The section a part cannot run without ("" when it has all it needs).
-std::string MissingSection(const study::Study& study, const FeasibilityPart& part);
+std::string MissingSection(const Study& study, const FeasibilityPart& part);
 
 /// The study a part runs: the feasibility study's resolved sections with kind `kind`, the
 /// sections that kind does not read removed and, with `lift_limits`, the actuator limits
 /// lifted (so the part measures demands).
-nlohmann::json PartStudyJson(const study::Study& study, const std::string& part,
+nlohmann::json PartStudyJson(const Study& study, const std::string& part,
                              const std::string& kind, bool lift_limits);
 
-/// Key numbers of a part's report.json result for the composite report.
-nlohmann::json PartSummary(const std::string& kind, const nlohmann::json& result);
-
-}  // namespace tumbledock::app
+}  // namespace tumbledock::study

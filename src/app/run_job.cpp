@@ -1,0 +1,199 @@
+#include "app/run_job.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/evaluation_journal.h"
+#include "scenario/case_parameters.h"
+
+namespace tumbledock::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// One line on stderr per kind once its outputs are written (nothing with --quiet).
+
+std::string Summary(const study::SimulationJob&, const scenario::SimulationRun& run, const json&) {
+  const sim::RunMetrics& m = run.metrics;
+  std::ostringstream o;
+  o << sim::ToString(m.status)
+    << (m.captured ? ", captured at t = " + std::to_string(m.capture_time) + " s" : std::string(""))
+    << ", peak wheel momentum " << m.peak_wheel_momentum << " N·m·s"
+    << (m.saturated ? " (saturated)" : "");
+  return o.str();
+}
+
+std::string Summary(const study::CampaignJob&, const analysis::CampaignRun& run, const json& r) {
+  const json& f = r["summary"]["feasible_fraction"];
+  const json& q = r["summary"]["peak_wheel_momentum"]["quantiles"];
+  std::ostringstream o;
+  o << run.records.size() << " cases (" << run.resumed << " resumed, " << run.ran << " run in "
+    << run.wall_time << " s), feasible " << f["estimate"].get<double>() << " ["
+    << f["lower_95"].get<double>() << ", " << f["upper_95"].get<double>() << "]";
+  if (q.contains("p50")) {
+    o << ", peak wheel momentum median " << q["p50"].get<double>() << " max "
+      << q["p100"].get<double>() << " N·m·s";
+  }
+  return o.str();
+}
+
+std::string Summary(const study::WorstCaseJob&, const search::CheckedWorstCase& c, const json&) {
+  const search::WorstCaseResult& reported = c.Reported();
+  const search::WorstCaseResult& w = c.found;
+  std::ostringstream o;
+  o << "worst peak demanded wheel momentum " << reported.peak_demanded_wheel_momentum << " N·m·s"
+    << (reported.saturated ? " (saturates)" : "") << " after " << w.evaluations
+    << " evaluations in " << w.search.wall_time << " s; independent check ("
+    << c.check.search.evaluations << " evaluations): "
+    << (c.check.counterexample ? "found a worse point, reported" : "no worse point");
+  if (w.random_worst) {
+    o << "; random sampling of the same size: " << w.random_worst->peak_demanded_wheel_momentum;
+  }
+  return o.str();
+}
+
+std::string Summary(const study::DesignJob&, const search::DesignResult& d, const json&) {
+  std::ostringstream o;
+  o << "R* = (R_wheel " << d.best_R_wheel << ", R_thrust " << d.best_R_thrust
+    << "), worst-case peak " << d.best.worst.peak_demanded_wheel_momentum << " N·m·s; "
+    << d.simulations << " simulations in " << d.wall_time << " s";
+  return o.str();
+}
+
+std::string Summary(const study::SizingJob&, const search::SizingResult& z, const json&) {
+  std::ostringstream o;
+  o << "required H_max " << z.required_wheel_momentum << " N·m·s (lower bound " << z.lower_bound
+    << "), recommended " << z.recommended_wheel_momentum << " N·m·s and "
+    << z.recommended_wheel_torque << " N·m; verification "
+    << (z.verified ? "no saturation" : "FAILED (saturates)")
+    << (z.worst_case_captures ? ", worst case captures"
+                              : ", worst case does NOT capture within the time limit whatever "
+                                "the wheel")
+    << "; " << z.simulations << " simulations in " << z.wall_time << " s";
+  return o.str();
+}
+
+std::string Summary(const boundary::BoundaryJob&, const boundary::BoundaryRun& run, const json& r) {
+  std::ostringstream o;
+  const json& fit = r["fit"];
+  o << run.simulations << " simulations in " << run.wall_time << " s";
+  if (fit["status"] == "fitted") {
+    o << "; fit rms " << fit["rms_residual"].get<double>() << " deg/s, max "
+      << fit["max_residual"] << ", cv_rms " << fit["cv_rms"];
+  }
+  o << "; verification " << r["verification"]["correct_fraction"];
+  return o.str();
+}
+
+std::string Summary(const study::FeasibilityJob&, const feasibility::FeasibilityOutcome& o,
+                    const json&) {
+  return std::string("verdict ") + feasibility::ToString(o.assessment.verdict) +
+         (o.LowConfidence() ? " (low confidence)" : "") + " (" + o.assessment.reason + ")";
+}
+
+int ExitCode(const search::SizingResult& z) { return z.verified ? kExitSuccess : kExitFailure; }
+template <class Outcome>
+int ExitCode(const Outcome&) { return kExitSuccess; }
+
+search::WorstCaseSettings SearchSettings(const study::SearchJob& job) { return job.Settings(); }
+
+}  // namespace
+
+scenario::SimulationRun Run(const study::SimulationJob& job, const RunContext& c) {
+  const double duration = job.simulation.settings.duration;
+  double next_progress = 0.0;
+  const bool interactive = ::isatty(STDERR_FILENO) != 0;
+  const sim::TrajectoryObserver progress = [&](const sim::TrajectorySample& sample) {
+    if (c.quiet || sample.t < next_progress) return;
+    // A terminal gets one updating line; a log gets a line per 2% of the run.
+    std::cerr << (interactive ? "\r" : "") << c.label << ": t = " << static_cast<int>(sample.t)
+              << " / " << static_cast<int>(duration) << " s, grip distance "
+              << sample.points.r_pts_O.norm() << " m" << (interactive ? "        " : "\n")
+              << std::flush;
+    next_progress = sample.t + duration / 50.0;
+  };
+  scenario::SimulationRun run = scenario::RunSimulation(job.simulation, progress);
+  if (!c.quiet && interactive) std::cerr << "\n";
+  return run;
+}
+
+analysis::CampaignRun Run(const study::CampaignJob& job, const RunContext& c) {
+  const analysis::CaseSampler sampler(job.campaign);
+  analysis::CampaignOptions o;
+  o.directory = c.directory;
+  o.threads = c.threads;
+  o.resume = c.resume;
+  o.study_text = c.study_text;
+  o.quiet = c.quiet;
+  o.label = c.label;
+  o.stop_after = c.stop_after;
+  const auto run_case = [&job](const scenario::CaseParameters& parameters) {
+    return scenario::RunCaseAt(job.simulation, parameters, job.assumed_misalignment_follows_true);
+  };
+  analysis::CampaignRun run = analysis::RunCampaign(sampler, run_case, o);
+  if (!run.complete) {
+    std::cerr << c.label << ": stopped with " << run.records.size() << " of " << job.campaign.cases
+              << " cases in " << (fs::path(c.directory) / analysis::kJournalFile).string()
+              << "; continue with --resume\n";
+  }
+  return run;
+}
+
+search::CheckedWorstCase Run(const study::WorstCaseJob& job, const RunContext& c) {
+  search::CheckedWorstCase out;
+  {
+    EvaluationJournal journal(c.directory, c.label, c.quiet);
+    out.found = search::FindWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
+                                      job.seed, c.threads, journal.Observer());
+  }
+  if (!c.quiet) std::cerr << c.label << ": independent check of the worst case ...\n";
+  out.check = search::CheckWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
+                                     out.found, job.seed, c.threads);
+  return out;
+}
+
+search::DesignResult Run(const study::DesignJob& job, const RunContext& c) {
+  EvaluationJournal journal(c.directory, c.label, c.quiet);
+  return search::OptimiseDesign(job.simulation, job.search.uncertain, job.search.design,
+                                SearchSettings(job), job.seed, c.threads, journal.Observer());
+}
+
+search::SizingResult Run(const study::SizingJob& job, const RunContext& c) {
+  EvaluationJournal journal(c.directory, c.label, c.quiet);
+  return search::SizeWheel(job.simulation, job.search.uncertain, job.search.sizing,
+                           SearchSettings(job), job.seed, c.threads, journal.Observer());
+}
+
+boundary::BoundaryRun Run(const boundary::BoundaryJob& job, const RunContext& c) {
+  boundary::BoundaryOptions o;
+  o.threads = c.threads;
+  o.quiet = c.quiet;
+  if (!c.quiet) {
+    std::cerr << c.label << ": " << job.boundary.points << " boundary points on " << o.threads
+              << " thread(s), then the fit and " << 2 * job.boundary.verification.points
+              << " verification runs\n";
+  }
+  return boundary::RunBoundaryStudy(job, o);
+}
+
+int RunJob(const study::StudyJob& job, const report::OutputTarget& target,
+           const RunContext& context) {
+  return std::visit(
+      [&](const auto& kind_job) {
+        report::Written written;
+        const auto outcome = RunAndWrite(kind_job, target, context, &written);
+        if (!Complete(outcome)) return kExitFailure;
+        if (!context.quiet) {
+          std::cerr << context.label << ": " << Summary(kind_job, outcome, written.result)
+                    << "\nwrote " << (fs::path(target.directory) / "report.json").string() << "\n";
+        }
+        return ExitCode(outcome);
+      },
+      job);
+}
+
+}  // namespace tumbledock::app

@@ -1,0 +1,67 @@
+#pragma once
+/// The outcome of a feasibility study, before any output is written: what each part did, the
+/// one body of evidence, and what follows from it — the requirement table, the wheel
+/// recommendation with its verification, the verdict and its confidence.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "feasibility/evidence.h"
+#include "feasibility/feasibility_settings.h"
+#include "feasibility/quality.h"
+#include "feasibility/requirement_table.h"
+#include "feasibility/requirements.h"
+#include "feasibility/wheel_recommendation.h"
+#include "feasibility/wheel_verification.h"
+#include "scenario/simulation_spec.h"
+
+namespace tumbledock::feasibility {
+
+enum class PartStatus { kRan, kSkipped, kFailed };
+const char* ToString(PartStatus status);
+
+struct PartOutcome {
+  std::string name;         ///< nominal, montecarlo, worstcase, boundary, sizing (its folder)
+  std::string kind;         ///< the study kind it runs
+  std::string description;
+  PartStatus status = PartStatus::kSkipped;
+  std::string message;      ///< why skipped or failed; a negative finding of a part that ran
+  /// The part's own report (in its folder): its key numbers and files, as written.
+  nlohmann::json summary = nlohmann::json::object();
+  nlohmann::json files = nlohmann::json::object();
+  long evidence_records = 0;
+  std::optional<long> cases_in_search_set;        ///< montecarlo, when the study has a search
+  std::optional<long> warm_starts_from_campaign;  ///< worstcase and sizing
+  std::optional<double> campaign_largest_in_set;  ///< worstcase and sizing [N·m·s]
+  PartQuality quality;
+  double wall_time = 0.0;  ///< [s]
+};
+
+struct FeasibilityOutcome {
+  std::vector<PartOutcome> parts;        ///< in the order they ran
+  std::vector<EvidenceRecord> evidence;  ///< every run of every part, in part order
+  RequirementTable table;
+  WheelRecommendation wheel;
+  std::optional<WheelVerification> verification;
+  Assessment assessment;                 ///< verdict; its reason ends with the recommendation
+  double margin_required = 0.0;
+  std::vector<std::string> low_confidence;  ///< "part (reasons)" of each part with low quality
+  long simulations = 0;           ///< every simulation of the study
+  long boundary_simulations = 0;  ///< of them, the boundary's (not evidence)
+  bool LowConfidence() const { return !low_confidence.empty(); }
+};
+
+/// What the evidence says: the requirement table against the mission's capacities, the wheel
+/// (margin × the largest captured demand, verified by re-simulating the case that set it), the
+/// verdict and, from the parts' quality, its confidence. Fills every field after `evidence`.
+void Conclude(const scenario::SimulationSpec& simulation, const FeasibilitySpec& feasibility,
+              double sizing_margin, bool assumed_misalignment_follows_true,
+              FeasibilityOutcome* outcome);
+
+/// "recommended wheel H_max = …" or why there is none, with the verification's finding.
+std::string RecommendationSentence(const WheelRecommendation& w,
+                                   const std::optional<WheelVerification>& v);
+
+}  // namespace tumbledock::feasibility

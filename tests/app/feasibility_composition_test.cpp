@@ -1,0 +1,162 @@
+// The feasibility composition in memory (app/run_feasibility.cpp), no browser and no executable:
+// a small study's parts run through app::Run, and what the composition holds is checked against
+// what does not depend on it — the parts' own files, a nominal run simulated here, and the
+// requirement rules applied to the evidence again.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/run_job.h"
+#include "feasibility/requirement_table.h"
+#include "schema/json_io.h"
+#include "study/study.h"
+
+namespace tumbledock::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+/// Close start, short runs, a small campaign and search: some cases capture, others do not.
+json SmallStudy(bool with_search) {
+  json doc{
+      {"schema_version", 1},
+      {"kind", "feasibility"},
+      {"name", "composition"},
+      {"seed", 7},
+      {"debris", {{"inertia_kg_m2", {1.1, 1.1, 1.1}}, {"spin_deg_s", {0, 0, 8}}}},
+      {"initial", {{"position_m", {2.0, 1.0, 3.0}}, {"velocity_m_s", {0.0, 0.0, 0.0}}}},
+      {"actuators", {{"wheel_momentum_max_Nms", 1.0}, {"wheel_torque_max_Nm", 1.0}, {"thrust_max_N", 50}}},
+      {"simulation", {{"duration_s", 185}, {"output_step_s", 5}}},
+      {"campaign",
+       {{"cases", 6},
+        {"sampling", "lhs"},
+        {"parameters",
+         {{"debris_spin_deg_s", {{"distribution", "uniform"}, {"min", 3.0}, {"max", 14.0}}},
+          {"misalignment_mm", {{"distribution", "uniform"}, {"min", 0.0}, {"max", 6.0}}}}}}},
+      {"feasibility",
+       {{"requirements", {{"capture_time_max_s", 185}, {"margin_required", 0.1}}},
+        {"parts", {{"boundary", false}, {"sizing", false}}}}}};
+  if (with_search) {
+    doc["search"] = json{{"uncertain",
+                          {{"debris_spin_deg_s", {{"min", 3.0}, {"max", 14.0}}},
+                           {"misalignment_mm", {{"min", 0.0}, {"max", 6.0}}}}},
+                         {"optimiser",
+                          {{"algorithm", "DIRECT_L"}, {"local_algorithm", "none"},
+                           {"max_evaluations", 8}, {"screening", 8}, {"random_comparison", false}}}};
+  }
+  return doc;
+}
+
+std::vector<json> ReadLines(const fs::path& path) {
+  std::vector<json> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty()) lines.push_back(json::parse(line));
+  }
+  return lines;
+}
+
+struct Composed {
+  study::Study study;
+  feasibility::FeasibilityOutcome outcome;
+  fs::path dir;
+};
+
+Composed Compose(bool with_search, const std::string& folder) {
+  Composed c{study::LoadStudyFromJson(SmallStudy(with_search), "composition.json"), {}, {}};
+  c.dir = fs::path(::testing::TempDir()) / folder;
+  fs::remove_all(c.dir);
+  fs::create_directories(c.dir);
+  RunContext context;
+  context.directory = c.dir.string();
+  context.label = c.study.name;
+  context.threads = 2;
+  context.quiet = true;
+  const report::OutputTarget target{context.directory, "feasibility", c.study.name,
+                                    c.study.resolved, {}};
+  report::Written written;
+  c.outcome = RunAndWrite(study::FeasibilityJob{&c.study}, target, context, &written);
+  return c;
+}
+
+const feasibility::PartOutcome& Part(const feasibility::FeasibilityOutcome& o, const std::string& name) {
+  for (const feasibility::PartOutcome& p : o.parts) {
+    if (p.name == name) return p;
+  }
+  throw std::runtime_error("no part " + name);
+}
+
+TEST(FeasibilityComposition, EvidenceIsEveryRunOfThePartsThatRan) {
+  const Composed c = Compose(true, "composition-search");
+  const feasibility::FeasibilityOutcome& o = c.outcome;
+  ASSERT_EQ(Part(o, "nominal").status, feasibility::PartStatus::kRan) << Part(o, "nominal").message;
+  ASSERT_EQ(Part(o, "montecarlo").status, feasibility::PartStatus::kRan);
+  ASSERT_EQ(Part(o, "worstcase").status, feasibility::PartStatus::kRan) << Part(o, "worstcase").message;
+  EXPECT_EQ(Part(o, "sizing").status, feasibility::PartStatus::kSkipped);
+  EXPECT_EQ(Part(o, "boundary").status, feasibility::PartStatus::kSkipped);
+
+  // One record per line the parts wrote: the campaign's journal, the search's evaluations.
+  const std::size_t cases = ReadLines(c.dir / "montecarlo" / "cases.jsonl").size();
+  const std::size_t evaluations = ReadLines(c.dir / "worstcase" / "evaluations.jsonl").size();
+  EXPECT_EQ(cases, 6u);
+  EXPECT_GT(evaluations, 8u);  // the search and its independent check
+  ASSERT_EQ(o.evidence.size(), 1 + cases + evaluations);
+  EXPECT_EQ(Part(o, "montecarlo").evidence_records, static_cast<long>(cases));
+  EXPECT_EQ(Part(o, "worstcase").evidence_records, static_cast<long>(evaluations));
+  EXPECT_EQ(ReadLines(c.dir / "evidence.jsonl").size(), o.evidence.size());
+
+  // The nominal record is the nominal run with the limits lifted, simulated here again.
+  scenario::SimulationSpec lifted = c.study.simulation;
+  lifted.plant.limits.wheel_momentum.reset();
+  lifted.plant.limits.wheel_torque.reset();
+  lifted.plant.limits.thrust_per_axis.reset();
+  const sim::RunMetrics nominal = scenario::RunSimulation(lifted).metrics;
+  const feasibility::EvidenceRecord& first = o.evidence.front();
+  EXPECT_EQ(first.source, "nominal");
+  EXPECT_EQ(first.captured, nominal.captured);
+  ASSERT_TRUE(first.peak_wheel_momentum.has_value());
+  EXPECT_EQ(*first.peak_wheel_momentum, nominal.peak_wheel_momentum);  // same code path: exact
+  ASSERT_TRUE(first.delta_v.has_value());
+  EXPECT_EQ(*first.delta_v, nominal.delta_v);
+
+  // The campaign's worst points over the search set warm-start the search, and its report says so.
+  const feasibility::PartOutcome& mc = Part(o, "montecarlo");
+  const feasibility::PartOutcome& wc = Part(o, "worstcase");
+  ASSERT_TRUE(mc.cases_in_search_set.has_value());
+  EXPECT_EQ(*mc.cases_in_search_set, 6);
+  ASSERT_TRUE(wc.warm_starts_from_campaign.has_value());
+  EXPECT_EQ(*wc.warm_starts_from_campaign, 3);
+  const json part_report = schema::ReadJsonFile((c.dir / "worstcase" / "report.json").string());
+  EXPECT_EQ(part_report["study"]["search"]["warm_starts"].size(), 3u);
+  // Search ≥ sampling: the worst case is at least the campaign's largest demand in the set.
+  ASSERT_TRUE(wc.campaign_largest_in_set.has_value());
+  EXPECT_GE(part_report["result"]["worst"]["peak_demanded_wheel_momentum"].get<double>(),
+            *wc.campaign_largest_in_set * (1 - 1e-9));
+
+  // The verdict is the requirement rules applied to the evidence, and report.json holds it.
+  const feasibility::Assessment again = feasibility::Assess(o.table.rows, o.margin_required);
+  EXPECT_EQ(again.verdict, o.assessment.verdict);
+  const json report = schema::ReadJsonFile((c.dir / "report.json").string());
+  EXPECT_EQ(report["result"]["evidence"]["records"].get<long>(), static_cast<long>(o.evidence.size()));
+  EXPECT_EQ(report["result"]["verdict"], feasibility::ToString(o.assessment.verdict));
+  EXPECT_EQ(o.simulations, static_cast<long>(o.evidence.size()) + (o.verification ? 1 : 0));
+}
+
+TEST(FeasibilityComposition, APartWithoutItsSectionIsSkippedNamedAndNotJudged) {
+  const Composed c = Compose(false, "composition-no-search");
+  const feasibility::FeasibilityOutcome& o = c.outcome;
+  const feasibility::PartOutcome& wc = Part(o, "worstcase");
+  EXPECT_EQ(wc.status, feasibility::PartStatus::kSkipped);
+  EXPECT_EQ(wc.message, "the study has no search section");
+  EXPECT_FALSE(fs::exists(c.dir / "worstcase"));
+  for (const std::string& low : o.low_confidence) EXPECT_EQ(low.find("worstcase"), std::string::npos) << low;
+  // Without a search the campaign hands on no warm starts and no in-set count.
+  EXPECT_FALSE(Part(o, "montecarlo").cases_in_search_set.has_value());
+  EXPECT_EQ(o.evidence.size(), 7u);  // nominal + 6 cases
+}
+
+}  // namespace
+}  // namespace tumbledock::app
