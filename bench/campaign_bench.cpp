@@ -37,7 +37,6 @@ void BM_SphericalMonteCarlo(benchmark::State& state) {
   options.directory = dir.string();
   options.threads = threads;
   options.study_text = s.resolved.dump();
-  options.quiet = true;
   for (auto _ : state) {
     const analysis::CampaignRun run = analysis::RunCampaign(sampler, run_case, options);
     benchmark::DoNotOptimize(run.records.size());

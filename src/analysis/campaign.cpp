@@ -7,11 +7,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include "engine/batch.h"
@@ -24,11 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-/// A terminal's bar is redrawn at most this often [s] (a redraw per case would flicker).
-constexpr double kBarRefresh = 0.25;
-/// A log (not a terminal) gets a line at most this often [s], and at least every 5% of cases.
-constexpr double kLogRefresh = 10.0;
 
 json NumberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -71,71 +64,23 @@ json ParametersJson(const CaseParameters& p) {
   return o;
 }
 
-std::string Duration(double seconds) {
-  if (!std::isfinite(seconds) || seconds < 0) return "?";
-  const long s = std::lround(seconds);
-  std::ostringstream out;
-  if (s >= 3600) out << s / 3600 << "h";
-  if (s >= 60) out << (s / 60) % 60 << "m";
-  out << s % 60 << "s";
-  return out.str();
-}
-
-/// Progress on stderr: a redrawn bar on a terminal, plain periodic lines otherwise.
+/// Counts the cases for the progress observer (engine/progress.h).
 class Progress {
  public:
   Progress(const CampaignOptions& options, long total, long already)
-      : quiet_(options.quiet), interactive_(::isatty(STDERR_FILENO) != 0), label_(options.label),
-        total_(total), done_(already), start_(std::chrono::steady_clock::now()) {}
-
+      : observer_(options.progress), total_(total), done_(already) {}
   void Finished(const CaseRecord& r) {
     ++done_;
-    ++ran_;
     if (r.status != "ok") ++not_ok_;
-    if (quiet_) return;
-    const double elapsed = Elapsed();
-    const bool last = done_ == total_;
-    const long step = std::max(1L, total_ / 20);
-    if (interactive_) {
-      if (!last && elapsed - shown_ < kBarRefresh) return;
-    } else if (!last && elapsed - shown_ < kLogRefresh && done_ % step != 0) {
-      return;
-    }
-    shown_ = elapsed;
-    const double rate = elapsed > 0 ? static_cast<double>(ran_) / elapsed : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : -1.0;
-    std::ostringstream line;
-    if (interactive_) {
-      constexpr int kWidth = 30;
-      const int filled = static_cast<int>(kWidth * done_ / std::max(1L, total_));
-      line << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(filled), '#')
-           << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] ";
-    } else {
-      line << label_ << ": ";
-    }
-    char rate_text[32];
-    std::snprintf(rate_text, sizeof rate_text, "%.2f", rate);
-    line << done_ << "/" << total_ << " cases, " << not_ok_ << " not ok, " << rate_text
-         << " cases/s, ETA " << Duration(eta) << (interactive_ ? "   " : "\n");
-    std::cerr << line.str() << std::flush;
-  }
-  void End() {
-    if (!quiet_ && interactive_ && ran_ > 0) std::cerr << "\n";
+    engine::Report(observer_, engine::ProgressEvent{"cases", static_cast<double>(done_),
+                                                    static_cast<double>(total_), not_ok_, "", ""});
   }
 
  private:
-  double Elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-  bool quiet_;
-  bool interactive_;
-  std::string label_;
+  engine::ProgressObserver observer_;
   long total_;
   long done_;
-  long ran_ = 0;
   long not_ok_ = 0;
-  double shown_ = -1e9;
-  std::chrono::steady_clock::time_point start_;
 };
 
 /// Reads the journal's complete records; truncates a torn tail so appends start on a new line.
@@ -346,7 +291,6 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
       record = MakeErrorRecord(parameters, "unknown exception");
     }
   }, batch);
-  progress.End();
   if (journal_error) std::rethrow_exception(journal_error);
 
   std::sort(records.begin(), records.end(),

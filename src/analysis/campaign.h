@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "analysis/sampling.h"
+#include "engine/progress.h"
 #include "scenario/case_parameters.h"
 
 namespace tumbledock::analysis {
@@ -70,8 +71,7 @@ struct CampaignOptions {
   int threads = 1;             ///< engine threads (≥ 1)
   bool resume = false;         ///< keep the journal's finished cases, run the missing ones
   std::string study_text;      ///< the resolved study (stored; compared on resume)
-  bool quiet = false;          ///< no progress on stderr
-  std::string label;           ///< shown in progress lines
+  engine::ProgressObserver progress;  ///< one event per finished case (empty: quiet)
   long stop_after = -1;        ///< testing aid: stop once this many new cases finished (−1: all)
 };
 

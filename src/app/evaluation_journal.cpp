@@ -1,17 +1,17 @@
 #include "app/evaluation_journal.h"
 
 #include <filesystem>
-#include <iostream>
+#include <sstream>
 
 #include "report/search_output.h"
 
 namespace tumbledock::app {
 
-EvaluationJournal::EvaluationJournal(const std::string& directory, const std::string& label,
-                                     bool quiet)
-    : label_(label), quiet_(quiet),
-      out_((std::filesystem::path(directory) / report::kEvaluationsFile).string(), std::ios::trunc),
-      t0_(std::chrono::steady_clock::now()) {}
+EvaluationJournal::EvaluationJournal(const std::string& directory,
+                                     engine::ProgressObserver progress)
+    : progress_(std::move(progress)),
+      out_((std::filesystem::path(directory) / report::kEvaluationsFile).string(),
+           std::ios::trunc) {}
 
 search::Progress EvaluationJournal::Observer() {
   return [this](const search::Evaluation& e) { Add(e); };
@@ -21,16 +21,12 @@ void EvaluationJournal::Add(const search::Evaluation& e) {
   out_ << e.ToJson().dump() << "\n" << std::flush;
   ++count_;
   if (e.phase != search::Phase::kRandom && (count_ == 1 || e.value > best_)) best_ = e.value;
-  const double t = Seconds();
-  if (!quiet_ && t >= next_progress_) {
-    std::cerr << label_ << ": " << count_ << " evaluations in " << static_cast<int>(t) << " s ("
-              << search::ToString(e.phase) << "), worst so far " << best_ << " N·m·s\n";
-    next_progress_ = t + 10.0;
+  if (progress_) {
+    std::ostringstream detail;
+    detail << search::ToString(e.phase) << ", worst so far " << best_ << " N·m·s";
+    progress_(engine::ProgressEvent{"evaluations", static_cast<double>(count_), 0, 0,
+                                    detail.str(), ""});
   }
-}
-
-double EvaluationJournal::Seconds() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
 }  // namespace tumbledock::app

@@ -5,6 +5,7 @@
 
 #include "analysis/campaign.h"
 #include "app/commands.h"
+#include "app/progress_printer.h"
 #include "app/run_job.h"
 #include "core/error.h"
 #include "scenario/case_parameters.h"
@@ -65,6 +66,7 @@ int Rerun(const RerunOptions& options) {
   context.directory = dir;
   context.label = name;
   context.quiet = options.quiet;
+  context.progress = ProgressPrinter(name, options.quiet);
   const scenario::SimulationRun run = Run(job, context);
   scenario::CaseOutcome outcome;
   outcome.metrics = run.metrics;

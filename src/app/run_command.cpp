@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/progress_printer.h"
 #include "app/run_job.h"
 #include "core/error.h"
 #include "report/html_report.h"
@@ -63,6 +64,7 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
   context.label = s.name;
   context.threads = kind.threaded ? ThreadCount(options.threads) : 1;
   context.quiet = options.quiet;
+  context.progress = ProgressPrinter(s.name, options.quiet);
   context.resume = options.resume;
   context.stop_after = options.stop_after;
   context.study_text = s.resolved.dump();

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/commands.h"
+#include "app/progress_printer.h"
 #include "app/run_job.h"
 #include "feasibility/part_quality.h"
 #include "report/html_report.h"
@@ -144,6 +145,7 @@ void RunPart(const study::FeasibilityPart& part, const RunContext& context, Comp
   RunContext pc = context;
   pc.directory = dir;
   pc.label = sub.name;
+  pc.progress = ProgressPrinter(sub.name, context.quiet);
   pc.resume = false;
   pc.study_text = sub.resolved.dump();
   pc.threads = study::InfoOf(sub.kind).threaded ? context.threads : 1;
@@ -179,7 +181,8 @@ void RunPart(const study::FeasibilityPart& part, const RunContext& context, Comp
 feasibility::FeasibilityOutcome Run(const study::FeasibilityJob& job, const RunContext& context) {
   const study::Study& s = *job.study;
   feasibility::FeasibilityOutcome out;
-  Composition c{s, s.simulation.plant.limits.envelope == dynamics::WheelEnvelope::kBox, &out};
+  Composition c{s, s.simulation.plant.limits.envelope == dynamics::WheelEnvelope::kBox, &out,
+                json::array(), std::nullopt};
   const std::vector<study::FeasibilityPart> list = study::FeasibilityParts(s);
   int index = 0;
   for (const study::FeasibilityPart& part : list) {
@@ -196,10 +199,9 @@ feasibility::FeasibilityOutcome Run(const study::FeasibilityJob& job, const RunC
       out.parts.push_back(p);
       continue;
     }
-    if (!context.quiet) {
-      std::cerr << s.name << ": part " << index << "/" << list.size() << " " << part.name << " ("
-                << part.kind << ")\n";
-    }
+    engine::Note(context.progress, "part " + std::to_string(index) + "/" +
+                                       std::to_string(list.size()) + " " + part.name + " (" +
+                                       part.kind + ")");
     const auto start = std::chrono::steady_clock::now();
     try {
       RunPart(part, context, &c, &p);

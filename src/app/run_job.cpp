@@ -1,7 +1,5 @@
 #include "app/run_job.h"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <sstream>
 
@@ -105,20 +103,15 @@ search::WorstCaseSettings SearchSettings(const study::SearchJob& job) { return j
 
 scenario::SimulationRun Run(const study::SimulationJob& job, const RunContext& c) {
   const double duration = job.simulation.settings.duration;
-  double next_progress = 0.0;
-  const bool interactive = ::isatty(STDERR_FILENO) != 0;
-  const sim::TrajectoryObserver progress = [&](const sim::TrajectorySample& sample) {
-    if (c.quiet || sample.t < next_progress) return;
-    // A terminal gets one updating line; a log gets a line per 2% of the run.
-    std::cerr << (interactive ? "\r" : "") << c.label << ": t = " << static_cast<int>(sample.t)
-              << " / " << static_cast<int>(duration) << " s, grip distance "
-              << sample.points.r_pts_O.norm() << " m" << (interactive ? "        " : "\n")
-              << std::flush;
-    next_progress = sample.t + duration / 50.0;
-  };
-  scenario::SimulationRun run = scenario::RunSimulation(job.simulation, progress);
-  if (!c.quiet && interactive) std::cerr << "\n";
-  return run;
+  sim::TrajectoryObserver progress;
+  if (c.progress) {
+    progress = [&](const sim::TrajectorySample& sample) {
+      std::ostringstream detail;
+      detail << "grip distance " << sample.points.r_pts_O.norm() << " m";
+      c.progress(engine::ProgressEvent{"s", sample.t, duration, 0, detail.str(), ""});
+    };
+  }
+  return scenario::RunSimulation(job.simulation, progress);
 }
 
 analysis::CampaignRun Run(const study::CampaignJob& job, const RunContext& c) {
@@ -128,8 +121,7 @@ analysis::CampaignRun Run(const study::CampaignJob& job, const RunContext& c) {
   o.threads = c.threads;
   o.resume = c.resume;
   o.study_text = c.study_text;
-  o.quiet = c.quiet;
-  o.label = c.label;
+  o.progress = c.progress;
   o.stop_after = c.stop_after;
   const auto run_case = [&job](const scenario::CaseParameters& parameters) {
     return scenario::RunCaseAt(job.simulation, parameters, job.assumed_misalignment_follows_true);
@@ -146,24 +138,24 @@ analysis::CampaignRun Run(const study::CampaignJob& job, const RunContext& c) {
 search::CheckedWorstCase Run(const study::WorstCaseJob& job, const RunContext& c) {
   search::CheckedWorstCase out;
   {
-    EvaluationJournal journal(c.directory, c.label, c.quiet);
+    EvaluationJournal journal(c.directory, c.progress);
     out.found = search::FindWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
                                       job.seed, c.threads, journal.Observer());
   }
-  if (!c.quiet) std::cerr << c.label << ": independent check of the worst case ...\n";
+  engine::Note(c.progress, "independent check of the worst case ...");
   out.check = search::CheckWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
                                      out.found, job.seed, c.threads);
   return out;
 }
 
 search::DesignResult Run(const study::DesignJob& job, const RunContext& c) {
-  EvaluationJournal journal(c.directory, c.label, c.quiet);
+  EvaluationJournal journal(c.directory, c.progress);
   return search::OptimiseDesign(job.simulation, job.search.uncertain, job.search.design,
                                 SearchSettings(job), job.seed, c.threads, journal.Observer());
 }
 
 search::SizingResult Run(const study::SizingJob& job, const RunContext& c) {
-  EvaluationJournal journal(c.directory, c.label, c.quiet);
+  EvaluationJournal journal(c.directory, c.progress);
   return search::SizeWheel(job.simulation, job.search.uncertain, job.search.sizing,
                            SearchSettings(job), job.seed, c.threads, journal.Observer());
 }
@@ -171,12 +163,11 @@ search::SizingResult Run(const study::SizingJob& job, const RunContext& c) {
 boundary::BoundaryRun Run(const boundary::BoundaryJob& job, const RunContext& c) {
   boundary::BoundaryOptions o;
   o.threads = c.threads;
-  o.quiet = c.quiet;
-  if (!c.quiet) {
-    std::cerr << c.label << ": " << job.boundary.points << " boundary points on " << o.threads
-              << " thread(s), then the fit and " << 2 * job.boundary.verification.points
-              << " verification runs\n";
-  }
+  o.progress = c.progress;
+  engine::Note(c.progress, std::to_string(job.boundary.points) + " boundary points on " +
+                               std::to_string(o.threads) + " thread(s), then the fit and " +
+                               std::to_string(2 * job.boundary.verification.points) +
+                               " verification runs");
   return boundary::RunBoundaryStudy(job, o);
 }
 

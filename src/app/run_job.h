@@ -9,6 +9,7 @@
 
 #include "analysis/campaign.h"
 #include "boundary/boundary_study.h"
+#include "engine/progress.h"
 #include "feasibility/feasibility_outcome.h"
 #include "report/boundary_output.h"
 #include "report/campaign_output.h"
@@ -27,9 +28,10 @@ namespace tumbledock::app {
 /// How a job runs.
 struct RunContext {
   std::string directory;  ///< the study's folder (exists): journals stream into it
-  std::string label;      ///< the study's name, in progress lines
+  std::string label;      ///< the study's name, in messages
   int threads = 1;        ///< engine threads (≥ 1)
-  bool quiet = false;     ///< no progress on stderr
+  bool quiet = false;     ///< no messages on stderr
+  engine::ProgressObserver progress;  ///< app/progress_printer.h (empty: quiet)
   bool resume = false;    ///< campaigns: keep the journal's finished cases
   long stop_after = -1;   ///< campaigns, testing aid: stop after this many new cases (−1: all)
   std::string study_text; ///< the resolved study: a campaign journal compares it on resume

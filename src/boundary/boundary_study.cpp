@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <iostream>
+#include <sstream>
 #include <limits>
 #include <mutex>
 
@@ -66,13 +66,15 @@ class Runner {
       SearchRoot(s_, b_.spin, k < static_cast<long>(warm.size()) ? warm[static_cast<std::size_t>(k)]
                                                                : std::vector<std::vector<double>>{},
                  &p);
-      if (!options_.quiet) {
-        std::lock_guard<std::mutex> lock(progress_mutex_);
-        std::cerr << s_.name << ": point " << p.index << " (" << Describe(p.coordinates) << "): "
-                  << ToString(p.root.status);
-        if (p.root.HasRoot()) std::cerr << ", omega_crit = " << p.root.root << " deg/s";
-        std::cerr << " after " << p.root.evaluations << " spins, " << p.simulations
-                  << " simulations (" << Elapsed() << " s)\n";
+      if (options_.progress) {
+        std::ostringstream note;
+        note << "point " << p.index << " (" << Describe(p.coordinates) << "): "
+             << ToString(p.root.status);
+        if (p.root.HasRoot()) note << ", omega_crit = " << p.root.root << " deg/s";
+        note << " after " << p.root.evaluations << " spins, " << p.simulations
+             << " simulations (" << Elapsed() << " s)";
+        std::lock_guard<std::mutex> lock(progress_mutex_);  // observers are called serialised
+        engine::Note(options_.progress, note.str());
       }
     });
     for (long k = 0; k < n; ++k) run_.points[static_cast<std::size_t>(first + k)].error = errors[static_cast<std::size_t>(k)];
@@ -94,12 +96,14 @@ class Runner {
       BoundaryPoint& p = run_.points[static_cast<std::size_t>(first + k)];
       if (!p.HasRoot()) return;
       CheckAndCorrect(s_, neighbour_worst[static_cast<std::size_t>(k)], s_.seed, &p);
-      if (!options_.quiet && p.Corrected()) {
+      if (options_.progress && p.Corrected()) {
+        std::ostringstream note;
+        note << "point " << p.index << " corrected: omega_crit " << p.uncorrected_roots.front()
+             << " -> "
+             << (p.HasRoot() ? std::to_string(p.root.root) : std::string(ToString(p.root.status)))
+             << " deg/s (" << Elapsed() << " s)";
         std::lock_guard<std::mutex> lock(progress_mutex_);
-        std::cerr << s_.name << ": point " << p.index << " corrected: omega_crit "
-                  << p.uncorrected_roots.front() << " -> "
-                  << (p.HasRoot() ? std::to_string(p.root.root) : std::string(ToString(p.root.status)))
-                  << " deg/s (" << Elapsed() << " s)\n";
+        engine::Note(options_.progress, note.str());
       }
     });
     for (long k = 0; k < end - first; ++k) {
@@ -161,7 +165,7 @@ class Runner {
         }
       }
     }
-    if (!options_.quiet) std::cerr << s_.name << ": fit: " << run_.fit_message << "\n";
+    engine::Note(options_.progress, "fit: " + run_.fit_message);
   }
 
   /// Verification round `round` of the current fit on both sides of the surface, by the
@@ -251,7 +255,7 @@ class Runner {
     }
     out.message += std::to_string(out.correct) + " of " + std::to_string(out.ran) +
                    " verification runs classified correctly";
-    if (!options_.quiet) std::cerr << s_.name << ": verification: " << out.message << "\n";
+    engine::Note(options_.progress, "verification: " + out.message);
     return out;
   }
 
@@ -334,11 +338,10 @@ BoundaryRun RunBoundaryStudy(const BoundaryJob& s, const BoundaryOptions& option
     std::vector<std::vector<std::vector<double>>> warm;
     const long first = runner.AddPointsFrom(v, round + 1, &warm);
     run.verification_rounds.back().points_added = static_cast<long>(run.points.size()) - first;
-    if (!options.quiet) {
-      std::cerr << s.name << ": refinement round " << round + 1 << ": "
-                << run.points.size() - static_cast<std::size_t>(first)
-                << " boundary points added where the verification failed\n";
-    }
+    engine::Note(options.progress,
+                 "refinement round " + std::to_string(round + 1) + ": " +
+                     std::to_string(run.points.size() - static_cast<std::size_t>(first)) +
+                     " boundary points added where the verification failed");
     runner.SearchPoints(first, warm);
     runner.CheckPoints(first);
     runner.Fit();
@@ -356,11 +359,12 @@ BoundaryRun RunBoundaryStudy(const BoundaryJob& s, const BoundaryOptions& option
   for (const VerificationRound& v : run.verification_rounds) {
     for (const VerificationCase& c : v.cases) run.simulations += c.outcome.simulations;
   }
-  if (!options.quiet) {
-    std::cerr << s.name << ": independent check: " << run.points_passed_first_check << " of "
-              << run.points_checked << " points passed, " << run.points_corrected << " corrected, "
-              << run.points_unresolved << " unresolved (" << run.check_simulations
-              << " simulations)\n";
+  if (options.progress) {
+    std::ostringstream note;
+    note << "independent check: " << run.points_passed_first_check << " of " << run.points_checked
+         << " points passed, " << run.points_corrected << " corrected, " << run.points_unresolved
+         << " unresolved (" << run.check_simulations << " simulations)";
+    engine::Note(options.progress, note.str());
   }
   run.wall_time = runner.Elapsed();
   return run;

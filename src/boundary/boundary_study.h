@@ -44,6 +44,7 @@
 #include "boundary/root_finder.h"
 #include "boundary/surface_fit.h"
 #include "boundary/boundary_settings.h"
+#include "engine/progress.h"
 
 namespace tumbledock::boundary {
 
@@ -135,7 +136,7 @@ struct BoundaryRun {
 
 struct BoundaryOptions {
   int threads = 1;
-  bool quiet = false;
+  engine::ProgressObserver progress;  ///< each point, fit and verification as a note (empty: quiet)
 };
 
 /// Runs the study (kind boundary). Throws only for bugs; numerical outcomes are statuses.

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "analysis/campaign.h"
 #include "analysis/statistics.h"
@@ -59,13 +60,14 @@ CaseOutcome Synthetic(const CaseParameters& p) {
 }
 
 CampaignRun RunSynthetic(const std::string& dir, int threads, bool resume, long stop_after = -1,
-                const std::string& study = "{\"study\": 1}") {
+                const std::string& study = "{\"study\": 1}",
+                engine::ProgressObserver progress = {}) {
   CampaignOptions o;
   o.directory = dir;
   o.threads = threads;
   o.resume = resume;
   o.study_text = study;
-  o.quiet = true;
+  o.progress = std::move(progress);
   o.stop_after = stop_after;
   return RunCampaign(CaseSampler(Design(40)), Synthetic, o);
 }
@@ -117,6 +119,27 @@ TEST(CampaignEngine, ResumeDropsATornLastLine) {
   EXPECT_EQ(rest.resumed, 5);
   EXPECT_TRUE(rest.complete);
   EXPECT_EQ(Read(whole + "/cases.jsonl"), Read(torn + "/cases.jsonl"));
+}
+
+TEST(CampaignEngine, ProgressCountsEachCaseOnceInOrderFromTheResumedOnes) {
+  const std::string dir = Fresh("engine-progress");
+  RunSynthetic(dir, 1, false, 5);
+  std::vector<engine::ProgressEvent> events;
+  // Observers are called serialised (engine/progress.h): no lock here, two threads.
+  const CampaignRun rest = RunSynthetic(dir, 2, true, -1, "{\"study\": 1}",
+                                        [&](const engine::ProgressEvent& e) { events.push_back(e); });
+  ASSERT_TRUE(rest.complete);
+  ASSERT_EQ(static_cast<long>(events.size()), rest.ran);
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    EXPECT_EQ(events[k].unit, "cases");
+    EXPECT_EQ(events[k].total, 40);
+    EXPECT_EQ(events[k].done, static_cast<double>(rest.resumed + 1 + static_cast<long>(k)));
+  }
+  // Not ok: the cases run now whose status is not ok (case 3, which throws, was resumed).
+  long not_ok_now = 0;
+  for (const CaseRecord& r : rest.records) not_ok_now += r.index >= 5 && r.status != "ok" ? 1 : 0;
+  EXPECT_EQ(events.back().done, 40);
+  EXPECT_EQ(events.back().not_ok, not_ok_now);
 }
 
 TEST(CampaignEngine, ResumeOfAChangedStudyIsRefused) {

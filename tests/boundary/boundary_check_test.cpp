@@ -107,7 +107,6 @@ TEST(BoundaryCheck, RootMatchesABruteForceInnerMaximumWithTheWorstDirectionOffTh
   const study::Study s = study::LoadStudyFromJson(CheckStudy(), "boundary-check-test.json");
   BoundaryOptions options;
   options.threads = 2;
-  options.quiet = true;
   const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points.size(), 2u);
   for (const BoundaryPoint& p : run.points) {
@@ -143,7 +142,6 @@ TEST(BoundaryCheck, WeakenedInnerSearchIsCaughtAndItsPointsCorrected) {
   s.search.optimiser.local_algorithm = "none";
   BoundaryOptions options;
   options.threads = 2;
-  options.quiet = true;
   const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points_checked, 2);
   EXPECT_GE(run.points_corrected, 1) << "the weak search's roots were not caught";

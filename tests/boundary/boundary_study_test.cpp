@@ -44,7 +44,6 @@ TEST(BoundaryStudy, FittedSurfaceSeparatesSaturatingFromSafeRuns) {
   const study::Study s = study::LoadStudyFromJson(SmallStudy(), "boundary-test.json");
   BoundaryOptions options;
   options.threads = 2;
-  options.quiet = true;
   const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points.size(), 4u);
   for (const BoundaryPoint& p : run.points) {
@@ -90,7 +89,6 @@ TEST(BoundaryStudy, RefinementAddsPointsWhereTheVerificationFailedAndVerifiesAfr
   const study::Study s = study::LoadStudyFromJson(doc, "refinement.json");
   BoundaryOptions options;
   options.threads = 2;
-  options.quiet = true;
   const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.verification_rounds.size(), 2u);
   const VerificationRound& first = run.verification_rounds[0];
@@ -143,7 +141,6 @@ TEST(BoundaryStudy, CensoredPointIsReportedNotFaked) {
   doc["boundary"]["verification"] = {{"points", 0}};
   const study::Study s = study::LoadStudyFromJson(doc, "censored.json");
   BoundaryOptions options;
-  options.quiet = true;
   const BoundaryRun run = RunBoundaryStudy(s.BoundaryJob(), options);
   ASSERT_EQ(run.points.size(), 1u);
   EXPECT_EQ(run.points[0].root.status, RootStatus::kAboveRange) << run.points[0].root.message;
