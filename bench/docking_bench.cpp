@@ -38,7 +38,7 @@ void BM_NominalDockingRun600s(benchmark::State& state) {
   const dynamics::Plant plant(s.simulation.plant);
   const dynamics::PlantState initial = scenario::InitialPlantState(s.simulation, plant);
   for (auto _ : state) {
-    // A fresh law per run, as campaigns do (it carries the previous step's P).
+    // A law per run, as campaigns build one (the previous step's P lives in Simulate).
     const sim::ControlLaw law = scenario::MakeControlLaw(s.simulation, plant);
     const sim::RunMetrics m = sim::Simulate(plant, initial, law, s.simulation.settings);
     benchmark::DoNotOptimize(m.peak_wheel_momentum);

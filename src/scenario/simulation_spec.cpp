@@ -29,7 +29,8 @@ sim::ControlLaw MakeControlLaw(const SimulationSpec& spec, const dynamics::Plant
       const Vector3d F_O = spec.control.constant_F_O;
       const dynamics::KeplerOrbit orbit = plant.orbit();
       // Thrust is commanded in O and realised by body-fixed thrusters: F_C = R_CI·R_IO·F_O.
-      return [tau, F_O, orbit](double t, const dynamics::PlantState& state) {
+      return [tau, F_O, orbit](double t, const dynamics::PlantState& state,
+                               const control::ControlStep* /*previous*/) {
         control::ControlStep step;
         const Matrix3d R_CI = math::RotationFromQuaternion(state.q_CI);
         step.command.tau_w_C = tau;
@@ -40,24 +41,12 @@ sim::ControlLaw MakeControlLaw(const SimulationSpec& spec, const dynamics::Plant
     case ControlMode::kSdre: {
       // The controller designs with the study's plant but its own belief of the misalignment
       // (SdreSettings::assumed_thrust_offset_C); it is shared, immutable, by every copy of the law.
+      // The previous step (warm start, reused gain) is the runner's, so the law holds no state.
       auto controller =
           std::make_shared<const control::SdreController>(spec.plant, spec.control.sdre);
-      // Per-run memory: the last step, whose P starts the next Riccati solve and whose gain a
-      // failed solve reuses. Each run builds its own law, so this state is never shared between
-      // threads; a law called again from an earlier time (a new run with the same law) forgets
-      // it, so every run starts cold and its numbers do not depend on what ran before.
-      struct LastStep {
-        control::ControlStep step;
-        double t = 0.0;
-        bool valid = false;
-      };
-      auto last = std::make_shared<LastStep>();
-      return [controller, last](double t, const dynamics::PlantState& state) {
-        if (last->valid && !(t > last->t)) last->valid = false;
-        last->step = controller->Compute(t, state, last->valid ? &last->step : nullptr);
-        last->t = t;
-        last->valid = true;
-        return last->step;
+      return [controller](double t, const dynamics::PlantState& state,
+                          const control::ControlStep* previous) {
+        return controller->Compute(t, state, previous);
       };
     }
   }

@@ -39,8 +39,8 @@ struct SimulationSpec {
 /// The absolute plant state at t = 0 from the initial conditions (D relative to O at t = 0).
 dynamics::PlantState InitialPlantState(const SimulationSpec& spec, const dynamics::Plant& plant);
 
-/// The control law of the spec (empty for mode none). A law carries per-run memory (the last
-/// SDRE step, reused when a Riccati solve fails): build one law per run and per thread.
+/// The control law of the spec (empty for mode none). Stateless (sim::ControlLaw): the previous
+/// SDRE step comes from the runner, so one law may serve any number of runs and threads.
 sim::ControlLaw MakeControlLaw(const SimulationSpec& spec, const dynamics::Plant& plant);
 
 }  // namespace tumbledock::scenario

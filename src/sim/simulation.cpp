@@ -97,6 +97,9 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
   PlantVector x = initial.Pack();
   long within_since = -1;  // control step at which the tolerances started to hold
   ActuatorCommand applied;
+  // The run's controller memory (ControlLaw): the step of the previous control instant.
+  control::ControlStep previous;
+  bool have_previous = false;
 
   // Approach metrics (see the header): `running` covers [0, t] so far; `at_dwell_start` is its
   // copy at t_{within_since} while a dwell is in progress (the candidate capture time); at capture
@@ -202,7 +205,9 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
 
     const bool done = k >= total_steps || (m.captured && settings.stop_at_capture);
     if (law) {
-      const control::ControlStep step = law(t, state);
+      previous = law(t, state, have_previous ? &previous : nullptr);
+      have_previous = true;
+      const control::ControlStep& step = previous;
       if (step.care_status != riccati::CareStatus::kSuccess) ++m.riccati_failures;
       if (step.care_fell_back) ++m.riccati_fallbacks;
       if (step.care_warm_start_rejected) ++m.riccati_warm_start_rejections;

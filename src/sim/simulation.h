@@ -75,10 +75,16 @@ struct SimulationSettings {
 enum class RunStatus { kOk, kNotCaptured, kRiccatiFailure, kDiverged, kStoppedAboveWheelMomentum };
 const char* ToString(RunStatus status);
 
-/// A control law: the command for the plant state at t_k (before actuator limits).
-/// `care` receives the Riccati diagnostics when the law solves one.
-using ControlLaw =
-    std::function<control::ControlStep(double t, const dynamics::PlantState& state)>;
+/// A control law: the command for the plant state at t_k (before actuator limits), with the
+/// Riccati diagnostics when the law solves one. `previous` is the step this law returned at
+/// t_{k−1} in the same run, nullptr at the first step; an SDRE law warm-starts its Riccati solve
+/// from its P and reuses its gain when the solve fails (control::SdreController::Compute).
+/// A law must be a pure function of its arguments (the Model/Data split of Pinocchio): the
+/// per-run memory is the runner's, not the law's, so one law — or any copy — may serve
+/// consecutive runs and concurrent threads, and every run starts cold whatever ran before, which
+/// is what makes a case replay and a rerun exact.
+using ControlLaw = std::function<control::ControlStep(
+    double t, const dynamics::PlantState& state, const control::ControlStep* previous)>;
 
 /// One sample of the trajectory (MODEL.md trajectory columns).
 struct TrajectorySample {
@@ -125,7 +131,9 @@ struct RunMetrics {
   double max_riccati_residual = 0.0;
 };
 
-/// Runs one simulation from `initial` (t = 0). `law` may be empty (no control).
+/// Runs one simulation from `initial` (t = 0). `law` may be empty (no control). The run owns
+/// its controller memory: the previous step, passed to `law` at the next control instant.
+/// Reentrant: concurrent calls share nothing but their (const) arguments.
 RunMetrics Simulate(const dynamics::Plant& plant, const dynamics::PlantState& initial,
                     const ControlLaw& law, const SimulationSettings& settings,
                     const TrajectoryObserver& observer = {});

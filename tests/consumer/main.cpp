@@ -31,16 +31,13 @@ int main() {
   initial.r_CD_O = Vector3d(50, 27, 100);
   initial.v_CD_O = Vector3d(0, -2, 0);
 
-  // The SDRE law with the paper's weights, warm-started from the previous step of the run.
+  // The SDRE law with the paper's weights; Simulate passes it the previous step (warm start).
   sim::SimulationSettings settings;  // 600 s at 10 Hz
   const auto controller =
       std::make_shared<const control::SdreController>(model, control::DefaultSdreSettings(model));
-  auto last = std::make_shared<control::ControlStep>();
-  auto have_last = std::make_shared<bool>(false);
-  const sim::ControlLaw law = [=](double t, const dynamics::PlantState& state) {
-    *last = controller->Compute(t, state, *have_last ? last.get() : nullptr);
-    *have_last = true;
-    return *last;
+  const sim::ControlLaw law = [=](double t, const dynamics::PlantState& state,
+                                  const control::ControlStep* previous) {
+    return controller->Compute(t, state, previous);
   };
 
   const sim::RunMetrics m = sim::Simulate(plant, initial, law, settings);

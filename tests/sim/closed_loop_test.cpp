@@ -55,9 +55,9 @@ TEST(ClosedLoop, FullControllerCapturesTheNominalCase) {
 }
 
 TEST(ClosedLoop, ALawUsedForASecondRunStartsItCold) {
-  // The SDRE law carries the previous step's Riccati solution as the next warm start. A second
-  // run with the same law must not inherit the first run's last P: same study, same numbers,
-  // bit for bit, as a fresh law (what reproducibility and `rerun` rely on).
+  // Simulate carries the previous step's Riccati solution as the next warm start, the law holds
+  // none. A second run with the same law must not inherit the first run's last P: same study,
+  // same numbers, bit for bit, as a fresh law (what reproducibility and `rerun` rely on).
   const study::Study s = study::LoadStudyFromJson(NominalStudy(), "test");
   const dynamics::Plant plant(s.simulation.plant);
   const dynamics::PlantState initial = scenario::InitialPlantState(s.simulation, plant);
@@ -141,8 +141,9 @@ TEST(ClosedLoop, ADwellThatBreaksKeepsItsPeaks) {
   const study::Study s = study::LoadStudyFromJson(EverySampleStudy(), "test");
   const dynamics::Plant plant(s.simulation.plant);
   const sim::ControlLaw sdre = scenario::MakeControlLaw(s.simulation, plant);
-  const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state) {
-    control::ControlStep step = sdre(t, state);
+  const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state,
+                                     const control::ControlStep* previous) {
+    control::ControlStep step = sdre(t, state, previous);
     if (std::abs(t - t_kick) < kHalfControlPeriod) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
     return step;
   };

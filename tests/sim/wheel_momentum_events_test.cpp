@@ -164,8 +164,9 @@ TEST(WheelMomentumEvents, ACrossingInADwellThatBreaksStopsTheRun) {
   watched.settings.wheel_momentum_threshold = limit;
   watched.settings.stop_above_wheel_momentum = limit;
   const sim::ControlLaw sdre = scenario::MakeControlLaw(watched, plant);
-  const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state) {
-    control::ControlStep step = sdre(t, state);
+  const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state,
+                                     const control::ControlStep* previous) {
+    control::ControlStep step = sdre(t, state, previous);
     if (std::abs(t - t_kick) < 0.05) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
     return step;
   };
