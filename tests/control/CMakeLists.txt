@@ -1,10 +1,7 @@
 # tests for src/control
 tumbledock_add_test(control_sdc_factorisation_test
   SOURCES sdc_factorisation_test.cpp
-  DEPS tumbledock::control)
+  DEPS tumbledock::control tumbledock::test_support)
 tumbledock_add_test(control_sdre_controller_test
   SOURCES sdre_controller_test.cpp
-  DEPS tumbledock::control)
-tumbledock_add_test(control_capture_test
-  SOURCES capture_test.cpp
-  DEPS tumbledock::control)
+  DEPS tumbledock::control tumbledock::test_support)

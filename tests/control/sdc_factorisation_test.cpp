@@ -16,19 +16,21 @@
 #include <string>
 
 #include "control/sdre_controller.h"
-#include "control_test_support.h"
 #include "dynamics/relative_translation.h"
 #include "math/rotation.h"
+#include "support/controller_oracles.h"
+#include "support/nominal_case.h"
+#include "support/random_states.h"
 
 namespace tumbledock::control {
 namespace {
 
-using testing::NominalPlantModel;
-using testing::RandomInertia;
-using testing::RandomPlantState;
-using testing::RateOfRelativeState;
-using testing::Uniform;
-using testing::UniformVector;
+using test_support::NominalPlantModel;
+using test_support::RandomInertia;
+using test_support::RandomPlantState;
+using test_support::RateOfRelativeState;
+using test_support::Uniform;
+using test_support::UniformVector;
 
 // 8th-order central difference with h = 0.02 s: truncation (|ω|·h)⁸/630 with |ω| ≲ 1.5 rad/s is
 // < 1e-17 and round-off ε·|x|/h ≈ 2e-16·300/0.02 ≈ 3e-12 absolute on the ρ rows (|ρ̇| ~ 1): the
@@ -104,7 +106,7 @@ TEST(SdcFactorisation, ReproducesThePlantOnRandomStatesAndCommands) {
     if (q_raw(3) < 0.0) ++flipped;
 
     const SdcModel sdc = controller.Factorise(t, state);
-    const Vector6d u = testing::InputOf(controller, t, state, command);
+    const Vector6d u = test_support::InputOf(controller, t, state, command);
     const Vector12d model_rate = sdc.A * sdc.x + sdc.B * u + sdc.d;
     const Vector12d truth_rate = RateOfRelativeState(controller, plant, t, state, command, kFdStep);
     std::string report;
@@ -122,11 +124,11 @@ TEST(SdcFactorisation, NominalCaseAlongTheInitialStateAndAtCapture) {
   const dynamics::PlantModel model = NominalPlantModel();
   const dynamics::Plant plant(model);
   const SdreController controller(model, DefaultSdreSettings(model));
-  dynamics::PlantState state = testing::NominalInitialState(plant);
+  dynamics::PlantState state = test_support::NominalInitialState(plant);
   const dynamics::ActuatorCommand command{Vector3d(0.01, -0.02, 0.03), Vector3d(1.0, 2.0, -3.0)};
   for (double t : {0.0, 1234.5}) {
     const SdcModel sdc = controller.Factorise(t, state);
-    const Vector6d u = testing::InputOf(controller, t, state, command);
+    const Vector6d u = test_support::InputOf(controller, t, state, command);
     const Vector12d model_rate = sdc.A * sdc.x + sdc.B * u + sdc.d;
     const Vector12d truth_rate = RateOfRelativeState(controller, plant, t, state, command, kFdStep);
     std::string report;
@@ -138,7 +140,7 @@ TEST(SdcFactorisation, NominalCaseAlongTheInitialStateAndAtCapture) {
                                  model.debris.grip_D);
   const SdcModel sdc = controller.Factorise(100.0, state);
   EXPECT_LT(sdc.x.norm(), kRoundOff) << sdc.x.transpose();
-  const Vector6d u = testing::InputOf(controller, 100.0, state, command);
+  const Vector6d u = test_support::InputOf(controller, 100.0, state, command);
   const Vector12d truth_rate = RateOfRelativeState(controller, plant, 100.0, state, command,
                                                    kFdStep);
   std::string report;
@@ -155,7 +157,7 @@ TEST(SdcFactorisation, RelativeStateRoundTrip) {
     const double t = Uniform(rng, 0.0, 6000.0);
     const dynamics::OrbitState orbit = plant.orbit().StateAt(t);
     Vector12d x;
-    x.segment<3>(kStateQ) = testing::RandomUnitQuaternion(rng).head<3>() * 0.9;
+    x.segment<3>(kStateQ) = test_support::RandomUnitQuaternion(rng).head<3>() * 0.9;
     x.segment<3>(kStateW) = UniformVector(rng, 0.5);
     x.segment<3>(kStateR) = UniformVector(rng, 100.0);
     x.segment<3>(kStateV) = UniformVector(rng, 2.0);
@@ -272,7 +274,7 @@ TEST(SdcFactorisation, ControllableAlongNominalLikeStates) {
     for (int i = 0; i < 100; ++i) {
       // Nominal-like: the nominal debris, attitude errors up to 150°, rates, distances as in the
       // approach, wheels within 1 N·m·s.
-      dynamics::PlantState s = testing::NominalInitialState(plant);
+      dynamics::PlantState s = test_support::NominalInitialState(plant);
       const double t = Uniform(rng, 0.0, 1000.0);
       const dynamics::OrbitState orbit = plant.orbit().StateAt(t);
       Vector12d x;
@@ -316,9 +318,9 @@ TEST(SdcFactorisation, UncoupledInputDropsOnlyTheTorqueToGripBlock) {
   const SdreController coupled(model, settings);
   settings.coupled_input = false;
   const SdreController uncoupled(model, settings);
-  dynamics::PlantState s = testing::NominalInitialState(plant);
+  dynamics::PlantState s = test_support::NominalInitialState(plant);
   std::mt19937_64 rng(3);
-  s.q_CI = testing::RandomUnitQuaternion(rng);
+  s.q_CI = test_support::RandomUnitQuaternion(rng);
   const SdcModel a = coupled.Factorise(10.0, s);
   const SdcModel b = uncoupled.Factorise(10.0, s);
   EXPECT_LT((a.A - b.A).norm(), kRoundOff);

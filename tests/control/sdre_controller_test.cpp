@@ -15,10 +15,11 @@
 #include <random>
 #include <string>
 
-#include "control_test_support.h"
 #include "core/error.h"
 #include "math/rk4.h"
 #include "math/rotation.h"
+#include "support/controller_oracles.h"
+#include "support/nominal_case.h"
 
 // Counting global allocator: the SDC model must not touch the heap (STYLE.md hot-path rule).
 namespace {
@@ -37,9 +38,9 @@ std::atomic<long> g_allocations{0};
 namespace tumbledock::control {
 namespace {
 
-using testing::NominalInitialState;
-using testing::NominalPlantModel;
-using testing::RateOfRelativeState;
+using test_support::NominalInitialState;
+using test_support::NominalPlantModel;
+using test_support::RateOfRelativeState;
 
 // Inner finite difference along the plant (see sdc_factorisation_test.cpp): ≈ 1e-14 absolute
 // near x = 0, where the state values are O(δ) and the intermediate quantities O(1 m).
@@ -142,13 +143,13 @@ TEST_P(EquilibriumGain, IsTheLqrGainOfTheLinearisation) {
   ASSERT_TRUE(step.gain_valid) << riccati::ToString(step.care_status);
   const Matrix6d R_inv = controller.settings().R.inverse();
   const Eigen::MatrixXd P_lqr =
-      testing::ReferenceCare(J_truth, B_truth, controller.settings().Q, controller.settings().R);
+      test_support::ReferenceCare(J_truth, B_truth, controller.settings().Q, controller.settings().R);
   ASSERT_TRUE(P_lqr.allFinite());
   const Matrix6x12d K_lqr = R_inv * B_truth.transpose() * P_lqr;
   const double gain_error = (step.gain - K_lqr).norm() / K_lqr.norm();
   EXPECT_LT(gain_error, kGainTolerance) << "K_sdre:\n" << step.gain << "\nK_lqr:\n" << K_lqr;
   const Eigen::MatrixXd P_ref =
-      testing::ReferenceCare(sdc.A, B_design, controller.settings().Q, controller.settings().R);
+      test_support::ReferenceCare(sdc.A, B_design, controller.settings().Q, controller.settings().R);
   const Matrix6x12d K_ref = R_inv * B_design.transpose() * P_ref;
   const double solver_error = (step.gain - K_ref).norm() / K_ref.norm();
   EXPECT_LT(solver_error, kCareAgreement) << "K_sdre:\n" << step.gain << "\nK_ref:\n" << K_ref;

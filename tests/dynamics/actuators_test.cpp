@@ -9,9 +9,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.h"
 #include "dynamics/plant.h"
 #include "math/rk4.h"
-#include "test_support.h"
+#include "support/nominal_case.h"
 
 namespace tumbledock::dynamics {
 namespace {
@@ -102,7 +103,7 @@ struct SaturationRun {
 };
 
 SaturationRun RunIntoSaturation(const ActuatorLimits& limits) {
-  PlantModel model = testing::DefaultPlantModel();
+  PlantModel model = test_support::PlantModelWithoutMisalignment();
   model.limits = limits;
   model.limits.wheel_torque = 0.05;  // [N·m] per wheel
   const Plant plant(model);
@@ -149,7 +150,7 @@ TEST(Actuators, MomentumNeverExceedsEnvelopeInSaturatedRun) {
 }
 
 TEST(Actuators, PlantAppliesLimitsInsideDerivative) {
-  PlantModel model = testing::DefaultPlantModel();
+  PlantModel model = test_support::PlantModelWithoutMisalignment();
   model.limits = Ball(1.0);
   model.limits.wheel_torque = 0.05;
   const Plant plant(model);

@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "core/constants.h"
-#include "test_support.h"
+#include "support/nominal_case.h"
 
 namespace tumbledock::dynamics {
 namespace {
@@ -81,7 +81,7 @@ TEST(KeplerEquation, KeepsTheRevolutionAndExactCases) {
 }
 
 TEST(KeplerOrbit, IntegralsOfMotionAreConstant) {
-  const OrbitElements el = testing::DefaultOrbit();
+  const OrbitElements el = test_support::NominalOrbit();
   const KeplerOrbit orbit(el);
   const OrbitState s0 = orbit.StateAt(0.0);
   const Vector3d h0 = s0.r_I.cross(s0.v_I);
@@ -119,7 +119,7 @@ auto FivePoint(const KeplerOrbit& orbit, double t, double h, const Get& get) {
 }
 
 TEST(KeplerOrbit, RatesMatchFiniteDifferences) {
-  const KeplerOrbit orbit(testing::DefaultOrbit());
+  const KeplerOrbit orbit(test_support::NominalOrbit());
   const double h = kFdStep;
   double worst_nu_dot = 0.0, worst_nu_ddot = 0.0, worst_v = 0.0, worst_rdot = 0.0,
          worst_w = 0.0;
@@ -155,7 +155,7 @@ TEST(KeplerOrbit, RatesMatchFiniteDifferences) {
 }
 
 TEST(KeplerOrbit, LvlhFrameIsRadialAlongTrackNormal) {
-  const KeplerOrbit orbit(testing::DefaultOrbit());
+  const KeplerOrbit orbit(test_support::NominalOrbit());
   for (int k = 0; k < 50; ++k) {
     const double t = orbit.period() * k / 50.0;
     const OrbitState s = orbit.StateAt(t);
@@ -174,7 +174,7 @@ TEST(KeplerOrbit, LvlhFrameIsRadialAlongTrackNormal) {
 }
 
 TEST(KeplerOrbit, ElementsRoundTrip) {
-  OrbitElements el = testing::DefaultOrbit();
+  OrbitElements el = test_support::NominalOrbit();
   for (const double nu : {-2.9, -1.0, 0.0, 0.5, 2.0, 3.1}) {
     Vector3d r, v;
     KeplerOrbit::ElementsToCartesian(el, nu, &r, &v);
@@ -189,7 +189,7 @@ TEST(KeplerOrbit, ElementsRoundTrip) {
 }
 
 TEST(KeplerOrbit, EpochTrueAnomalyIsReproduced) {
-  OrbitElements el = testing::DefaultOrbit();
+  OrbitElements el = test_support::NominalOrbit();
   el.true_anomaly_at_epoch = 2.5;
   const KeplerOrbit orbit(el);
   const OrbitState s = orbit.StateAt(0.0);

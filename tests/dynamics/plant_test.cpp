@@ -13,7 +13,7 @@
 #include "core/constants.h"
 #include "math/rk4.h"
 #include "math/rotation.h"
-#include "test_support.h"
+#include "support/nominal_case.h"
 
 namespace tumbledock::dynamics {
 namespace {
@@ -39,7 +39,7 @@ PlantState TumblingState() {
 }
 
 PlantModel TumblingModel() {
-  PlantModel m = testing::DefaultPlantModel();
+  PlantModel m = test_support::PlantModelWithoutMisalignment();
   m.debris.inertia_D = Vector3d(1.1 * 2.0, 1.1 * 2.0, 1.1).asDiagonal();  // cylinder, k = 2
   m.chaser.inertia_C = Vector3d(2.0, 2.4, 2.2).asDiagonal();
   m.chaser.thrust_offset_C = Vector3d(1.0, 1.0, 1.0).normalized() * 2e-3;

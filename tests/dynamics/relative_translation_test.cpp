@@ -10,21 +10,22 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.h"
 #include "dynamics/kepler_orbit.h"
 #include "dynamics/plant.h"
 #include "math/rk4.h"
-#include "test_support.h"
+#include "support/nominal_case.h"
+#include "support/tolerances.h"
 
 namespace tumbledock::dynamics {
 namespace {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
+using test_support::kRk4OrderHigh;
+using test_support::kRk4OrderLow;
 
 // MODEL.md's requirement for the uncontrolled relative motion over one orbit.
 constexpr double kPositionTol = 1e-3;  // [m]
-// RK4's observed order from errors at h, h/2, h/4: 4 within the usual pre-asymptotic spread.
-constexpr double kOrderLow = 3.8;
-constexpr double kOrderHigh = 4.2;
 
 struct Oracle {
   KeplerOrbit debris;
@@ -89,7 +90,7 @@ RunError IntegrateRelative(const Oracle& o, double h, int steps, int output_ever
 }
 
 TEST(RelativeTranslation, OracleReproducesInitialState) {
-  const Oracle o = MakeOracle(testing::DefaultOrbit(), kR0_O, kV0_O);
+  const Oracle o = MakeOracle(test_support::NominalOrbit(), kR0_O, kV0_O);
   Vector3d r, v;
   OracleRelative(o, 0.0, &r, &v);
   // Differencing two 7e6 m positions: round-off ≈ ε·7e6 m ≈ 2e-9 m; velocities ≈ 2e-12 m/s.
@@ -98,7 +99,7 @@ TEST(RelativeTranslation, OracleReproducesInitialState) {
 }
 
 TEST(RelativeTranslation, MatchesTwoKeplerOrbitsOverOnePeriod) {
-  const Oracle o = MakeOracle(testing::DefaultOrbit(), kR0_O, kV0_O);
+  const Oracle o = MakeOracle(test_support::NominalOrbit(), kR0_O, kV0_O);
   const double period = o.debris.period();
   for (const double h : {1.0, 10.0}) {
     const int steps = static_cast<int>(std::ceil(period / h));
@@ -115,7 +116,7 @@ TEST(RelativeTranslation, MatchesTwoKeplerOrbitsOverOnePeriod) {
 TEST(RelativeTranslation, PlantMatchesTwoKeplerOrbits) {
   // The full plant with no command: its translational block must be the same nonlinear motion
   // (the attitude blocks evolve too, but without thrust they do not couple into translation).
-  const PlantModel model = testing::DefaultPlantModel();
+  const PlantModel model = test_support::PlantModelWithoutMisalignment();
   const Plant plant(model);
   const Oracle o = MakeOracle(model.orbit, kR0_O, kV0_O);
   PlantState s0;
@@ -146,7 +147,7 @@ TEST(RelativeTranslation, PlantMatchesTwoKeplerOrbits) {
 TEST(RelativeTranslation, Rk4ObservedOrderIsFour) {
   // Final-position error after one period at h, h/2, h/4 against the analytic oracle. The steps
   // are large enough that the error is far above the oracle's round-off (≈1e-8 m).
-  const Oracle o = MakeOracle(testing::DefaultOrbit(), kR0_O, kV0_O);
+  const Oracle o = MakeOracle(test_support::NominalOrbit(), kR0_O, kV0_O);
   const double period = o.debris.period();
   double errors[3];
   const int base_steps = 40;  // h ≈ 150 s
@@ -161,14 +162,14 @@ TEST(RelativeTranslation, Rk4ObservedOrderIsFour) {
       "orders %.3f, %.3f\n",
       period / base_steps, period / (2 * base_steps), period / (4 * base_steps), errors[0],
       errors[1], errors[2], order1, order2);
-  EXPECT_GE(order2, kOrderLow);
-  EXPECT_LE(order2, kOrderHigh);
-  EXPECT_GE(order1, kOrderLow);
-  EXPECT_LE(order1, kOrderHigh);
+  EXPECT_GE(order2, kRk4OrderLow);
+  EXPECT_LE(order2, kRk4OrderHigh);
+  EXPECT_GE(order1, kRk4OrderLow);
+  EXPECT_LE(order1, kRk4OrderHigh);
 }
 
 TEST(RelativeTranslation, ThrustAddsForceOverMass) {
-  const KeplerOrbit orbit(testing::DefaultOrbit());
+  const KeplerOrbit orbit(test_support::NominalOrbit());
   const OrbitState s = orbit.StateAt(123.0);
   const Vector3d r(3.0, -4.0, 5.0), v(0.1, 0.2, -0.3), F(1.0, -2.0, 0.5);
   const double m = 50.0;
@@ -181,7 +182,7 @@ TEST(RelativeTranslation, ThrustAddsForceOverMass) {
 TEST(RelativeTranslation, DifferentialGravityMatchesDirectFormula) {
   // At 1 km separation the direct difference μR/|R|³ − μρ/|ρ|³ keeps ~10 significant digits;
   // the cancellation-free form used by the implementation must agree to that level.
-  const KeplerOrbit orbit(testing::DefaultOrbit());
+  const KeplerOrbit orbit(test_support::NominalOrbit());
   const OrbitState s = orbit.StateAt(0.0);
   const double mu = orbit.elements().mu;
   const Vector3d r(700.0, -500.0, 400.0);

@@ -15,7 +15,7 @@
 #include "dynamics/plant.h"
 #include "math/rk4.h"
 #include "math/rotation.h"
-#include "test_support.h"
+#include "support/nominal_case.h"
 
 namespace tumbledock::dynamics {
 namespace {
@@ -28,6 +28,15 @@ constexpr double kInvariantRelTol = 1e-10;
 // Axisymmetric closed form over 200 s at h = 0.01 s: the phase error grows linearly,
 // ≈ 2e4 steps·(|w|·h)⁵/120 ≈ 4e-9 rad; allow 1e-8 in rates (relative) and attitude (rad).
 constexpr double kClosedFormTol = 1e-8;
+
+/// Active rotation by angle θ about the unit axis k (Rodrigues), written without quaternions:
+/// cos θ·I + sin θ·[k×] + (1 − cos θ)·k·kᵀ.
+Matrix3d AxisAngleActive(const Vector3d& k, double theta) {
+  Matrix3d K;
+  K << 0.0, -k.z(), k.y(), k.z(), 0.0, -k.x(), -k.y(), k.x(), 0.0;
+  return std::cos(theta) * Matrix3d::Identity() + std::sin(theta) * K +
+         (1.0 - std::cos(theta)) * k * k.transpose();
+}
 
 Vector7 TorqueFree(const Matrix3d& I, const Matrix3d& I_inv, const Vector7& x) {
   Vector7 dx;
@@ -82,8 +91,8 @@ TEST(RigidBody, AxisymmetricPrecessionClosedForm) {
                               w0.x() * std::sin(lambda * t) + w0.y() * std::cos(lambda * t),
                               w0.z());
     worst_rate = std::max(worst_rate, (x.tail<3>() - w_expected).norm() / w0.norm());
-    const Matrix3d R_expected = testing::AxisAngleActive(H_hat, H_I.norm() / I1 * t) * R0 *
-                                testing::AxisAngleActive(Vector3d::UnitZ(), -lambda * t);
+    const Matrix3d R_expected = AxisAngleActive(H_hat, H_I.norm() / I1 * t) * R0 *
+                                AxisAngleActive(Vector3d::UnitZ(), -lambda * t);
     // Angle of R_IB·R_expectedᵀ: acos((trace − 1)/2), robust form via the antisymmetric part.
     const Matrix3d dR = R_IB(x) * R_expected.transpose();
     const Vector3d axis(dR(2, 1) - dR(1, 2), dR(0, 2) - dR(2, 0), dR(1, 0) - dR(0, 1));
@@ -131,7 +140,7 @@ TEST(RigidBody, ChaserTotalMomentumConstantUnderWheelTorque) {
   // Wheel torques are internal: with no thrust and no misalignment torque R_IC·(I_C·w + h_w) is
   // constant in I whatever the (zero-order-held, time-varying) wheel command. A triaxial chaser
   // inertia makes the gyroscopic terms non-trivial; the plant's debris and orbit run alongside.
-  PlantModel model = testing::DefaultPlantModel();
+  PlantModel model = test_support::PlantModelWithoutMisalignment();
   model.chaser.inertia_C << 2.0, 0.1, -0.05, 0.1, 2.5, 0.08, -0.05, 0.08, 1.8;
   model.chaser.thrust_offset_C = Vector3d(1.0, 1.0, 1.0).normalized() * 2e-3;  // no thrust: inert
   const Plant plant(model);
@@ -170,7 +179,7 @@ TEST(RigidBody, ChaserTotalMomentumConstantUnderWheelTorque) {
 
 TEST(RigidBody, ThrustThroughOffsetTorquesTheChaser) {
   // d_C × F_C is the only external torque: dH_I/dt = R_IC·(d_C × F_C), checked on the derivative.
-  PlantModel model = testing::DefaultPlantModel();
+  PlantModel model = test_support::PlantModelWithoutMisalignment();
   model.chaser.thrust_offset_C = Vector3d(2e-3, -1e-3, 3e-3);
   const Plant plant(model);
   PlantState s;

@@ -9,18 +9,18 @@
 #include <cstdio>
 
 #include "core/eigen_types.h"
+#include "support/tolerances.h"
 
 namespace tumbledock::math {
 namespace {
 
 using Vector1d = Eigen::Matrix<double, 1, 1>;
 using Vector2d = Eigen::Matrix<double, 2, 1>;
+using test_support::kRk4OrderHigh;
+using test_support::kRk4OrderLow;
 
 // Sums of a handful of O(1) terms: a few ulp.
 constexpr double kRoundOff = 1e-14;
-// Observed order from errors at h, h/2, h/4, far above round-off: 4 within pre-asymptotic spread.
-constexpr double kOrderLow = 3.8;
-constexpr double kOrderHigh = 4.2;
 
 TEST(Rk4, OneStepOnLinearProblemIsFourthOrderTaylor) {
   const double lambda = -0.7, h = 0.3;
@@ -76,10 +76,10 @@ void ExpectOrderFour(const char* name, const ErrorAt& error_at, int base_steps) 
   const double p1 = std::log2(e0 / e1), p2 = std::log2(e1 / e2);
   std::printf("[ measured ] RK4 %s: steps %d/%d/%d, errors %.3e/%.3e/%.3e, orders %.3f, %.3f\n",
               name, base_steps, 2 * base_steps, 4 * base_steps, e0, e1, e2, p1, p2);
-  EXPECT_GE(p1, kOrderLow) << name;
-  EXPECT_LE(p1, kOrderHigh) << name;
-  EXPECT_GE(p2, kOrderLow) << name;
-  EXPECT_LE(p2, kOrderHigh) << name;
+  EXPECT_GE(p1, kRk4OrderLow) << name;
+  EXPECT_LE(p1, kRk4OrderHigh) << name;
+  EXPECT_GE(p2, kRk4OrderLow) << name;
+  EXPECT_LE(p2, kRk4OrderHigh) << name;
 }
 
 TEST(Rk4, ObservedOrderIsFour) {
