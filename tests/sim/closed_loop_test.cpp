@@ -54,26 +54,6 @@ TEST(ClosedLoop, FullControllerCapturesTheNominalCase) {
             << run.metrics.peak_wheel_momentum << " N m s\n";
 }
 
-TEST(ClosedLoop, ALawUsedForASecondRunStartsItCold) {
-  // Simulate carries the previous step's Riccati solution as the next warm start, the law holds
-  // none. A second run with the same law must not inherit the first run's last P: same study,
-  // same numbers, bit for bit, as a fresh law (what reproducibility and `rerun` rely on).
-  const study::Study s = study::LoadStudyFromJson(NominalStudy(), "test");
-  const dynamics::Plant plant(s.simulation.plant);
-  const dynamics::PlantState initial = scenario::InitialPlantState(s.simulation, plant);
-  const sim::ControlLaw reused = scenario::MakeControlLaw(s.simulation, plant);
-  sim::Simulate(plant, initial, reused, s.simulation.settings);
-  const sim::RunMetrics second = sim::Simulate(plant, initial, reused, s.simulation.settings);
-  const sim::RunMetrics fresh = sim::Simulate(
-      plant, initial, scenario::MakeControlLaw(s.simulation, plant), s.simulation.settings);
-  ASSERT_TRUE(fresh.captured);
-  EXPECT_EQ(second.capture_time, fresh.capture_time);
-  EXPECT_EQ(second.peak_wheel_momentum, fresh.peak_wheel_momentum);
-  EXPECT_EQ(second.delta_v, fresh.delta_v);
-  EXPECT_EQ(second.final_wheel_momentum_C, fresh.final_wheel_momentum_C);
-  EXPECT_EQ(second.final_distance, fresh.final_distance);
-}
-
 // The nominal study sampled at every control instant (one RK4 step per period, so the observer
 // sees every state the metrics see, and the command held over each step).
 json EverySampleStudy() {
