@@ -3,8 +3,8 @@
 tumbledock_add_test(feasibility_requirements_test SOURCES requirements_test.cpp
   DEPS tumbledock::feasibility tumbledock::study)
 tumbledock_add_test(feasibility_evidence_test SOURCES evidence_test.cpp
-  DEPS tumbledock::feasibility tumbledock::study)
+  DEPS tumbledock::feasibility tumbledock::study tumbledock::test_support)
 # Properties of the composed report on small random studies, run through the executable.
 tumbledock_add_test(feasibility_property_test SOURCES feasibility_property_test.cpp
-  DEPS nlohmann_json::nlohmann_json)
+  DEPS nlohmann_json::nlohmann_json tumbledock::test_support)
 add_dependencies(feasibility_property_test tumbledock)

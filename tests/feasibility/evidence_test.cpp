@@ -8,14 +8,13 @@
 #include "feasibility/requirement_table.h"
 #include "feasibility/wheel_recommendation.h"
 #include "search/search_settings.h"
+#include "support/tolerances.h"
 
 namespace tumbledock::feasibility {
 namespace {
 
 using nlohmann::json;
-
-// Products of a margin and a demand written in decimal: a few ulp.
-constexpr double kProductTolerance = 1e-12;
+using test_support::kProductTolerance;
 
 json CampaignLine(long index, bool captured, double peak, double torque, double thrust,
                   const std::string& status) {

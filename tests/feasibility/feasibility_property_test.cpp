@@ -14,17 +14,17 @@
 #include <set>
 
 #include "../cli/run_tool.h"
+#include "support/tolerances.h"
 
 namespace tumbledock::testing {
 namespace {
 
 using nlohmann::json;
+using test_support::kProductTolerance;
 
 // The same point evaluated by campaign and search differs only by re-normalising a direction
 // (v/|v|): a few ulp of the demand, relative.
 constexpr double kSamePointTolerance = 1e-9;
-// margin × max is one product: a few ulp.
-constexpr double kProductTolerance = 1e-12;
 
 /// A small random feasibility study: spin, misalignment and R̃ ranges drawn from the seed; short
 /// runs (185 s, about the capture time from there) from a close start so some cases capture and others do not.

@@ -9,6 +9,7 @@
 #include "core/constants.h"
 #include "search/sizing.h"
 #include "study/study.h"
+#include "support/studies.h"
 
 namespace tumbledock::search {
 namespace {
@@ -17,14 +18,11 @@ using nlohmann::json;
 
 // The paper's spherical debris and chaser, shortened to 200 s so a search stays in seconds.
 study::Study ShortStudy() {
-  return study::LoadStudyFromJson(json::parse(R"({
-    "schema_version": 1, "kind": "simulation", "name": "search-test",
-    "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
-    "chaser": {"misalignment": {"magnitude_mm": 2, "direction_C": [1, 1, 1]}},
-    "actuators": {"wheel_momentum_max_Nms": 1.0},
-    "control": {"mode": "sdre", "rate_hz": 10, "sdre": {"R_wheel": 150}},
-    "simulation": {"duration_s": 200, "output_step_s": 1}
-  })"), "test");
+  json study = test_support::NominalSimulationStudy("search-test");
+  study["actuators"]["wheel_momentum_max_Nms"] = 1.0;
+  study["control"]["sdre"]["R_wheel"] = 150;
+  study["simulation"]["duration_s"] = 200;
+  return test_support::LoadTestStudy(study);
 }
 
 constexpr double kSpinDegS = 10.0;

@@ -8,39 +8,20 @@
 #include "math/rotation.h"
 #include "sim/simulation.h"
 #include "study/study.h"
+#include "support/studies.h"
+#include "support/tolerances.h"
 
 namespace tumbledock {
 namespace {
 
 using nlohmann::json;
-
-json NominalStudy() {
-  return json::parse(R"({
-    "schema_version": 1, "kind": "simulation", "name": "test-nominal",
-    "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
-    "chaser": {"misalignment": {"magnitude_mm": 2, "direction_C": [1, 1, 1]}},
-    "control": {"mode": "sdre", "rate_hz": 10},
-    "simulation": {"duration_s": 600, "output_step_s": 1}
-  })");
-}
-
-struct RunOutput {
-  sim::RunMetrics metrics;
-  std::vector<sim::TrajectorySample> samples;
-};
-
-RunOutput Simulate(const json& document) {
-  const study::Study s = study::LoadStudyFromJson(document, "test");
-  const dynamics::Plant plant(s.simulation.plant);
-  RunOutput run;
-  run.metrics = sim::Simulate(plant, scenario::InitialPlantState(s.simulation, plant),
-                              scenario::MakeControlLaw(s.simulation, plant), s.simulation.settings,
-                              [&run](const sim::TrajectorySample& x) { run.samples.push_back(x); });
-  return run;
-}
+using test_support::kHalfControlPeriod;
+using test_support::NominalSimulationStudy;
+using test_support::RecordedRun;
+using test_support::RecordStudy;
 
 TEST(ClosedLoop, FullControllerCapturesTheNominalCase) {
-  const RunOutput run = Simulate(NominalStudy());
+  const RecordedRun run = RecordStudy(NominalSimulationStudy());
   EXPECT_EQ(run.metrics.status, sim::RunStatus::kOk) << run.metrics.message;
   EXPECT_TRUE(run.metrics.captured);
   EXPECT_LT(run.metrics.capture_time, 600.0);
@@ -57,15 +38,11 @@ TEST(ClosedLoop, FullControllerCapturesTheNominalCase) {
 // The nominal study sampled at every control instant (one RK4 step per period, so the observer
 // sees every state the metrics see, and the command held over each step).
 json EverySampleStudy() {
-  json study = NominalStudy();
+  json study = NominalSimulationStudy();
   study["simulation"]["output_step_s"] = 0.1;
   study["simulation"]["integration_substeps"] = 1;
   return study;
 }
-
-// Samples sit on the control grid t_k = k·T_c and capture_time is one of them; half a period
-// separates "at or before" from "after" without comparing floating-point times for equality.
-constexpr double kHalfControlPeriod = 0.05;  // [s]
 
 double MaxMomentumOf(const std::vector<sim::TrajectorySample>& samples, double from, double to) {
   double peak = 0.0;
@@ -76,7 +53,7 @@ double MaxMomentumOf(const std::vector<sim::TrajectorySample>& samples, double f
 }
 
 TEST(ClosedLoop, PeaksCoverTheApproachUntilCaptureNotTheConfirmationDwell) {
-  const RunOutput run = Simulate(EverySampleStudy());
+  const RecordedRun run = RecordStudy(EverySampleStudy());
   const sim::RunMetrics& m = run.metrics;
   ASSERT_TRUE(m.captured) << m.message;
   const double Tc = 0.1;                 // [s] 10 Hz
@@ -113,12 +90,12 @@ TEST(ClosedLoop, PeaksCoverTheApproachUntilCaptureNotTheConfirmationDwell) {
 TEST(ClosedLoop, ADwellThatBreaksKeepsItsPeaks) {
   // First the nominal capture time t_c; then the same run with a 0.1 s thrust kick 2 s into that
   // dwell, which breaks the speed tolerance (20 N on 50 kg for 0.1 s: 4 cm/s against 5 mm/s).
-  const RunOutput nominal = Simulate(EverySampleStudy());
+  const RecordedRun nominal = RecordStudy(EverySampleStudy());
   ASSERT_TRUE(nominal.metrics.captured) << nominal.metrics.message;
   const double t_c = nominal.metrics.capture_time;
   const double t_kick = t_c + 2.0;
 
-  const study::Study s = study::LoadStudyFromJson(EverySampleStudy(), "test");
+  const study::Study s = test_support::LoadTestStudy(EverySampleStudy());
   const dynamics::Plant plant(s.simulation.plant);
   const sim::ControlLaw sdre = scenario::MakeControlLaw(s.simulation, plant);
   const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state,
@@ -127,7 +104,7 @@ TEST(ClosedLoop, ADwellThatBreaksKeepsItsPeaks) {
     if (std::abs(t - t_kick) < kHalfControlPeriod) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
     return step;
   };
-  RunOutput run;
+  RecordedRun run;
   run.metrics = sim::Simulate(plant, scenario::InitialPlantState(s.simulation, plant), kicked,
                               s.simulation.settings,
                               [&run](const sim::TrajectorySample& x) { run.samples.push_back(x); });
@@ -144,9 +121,9 @@ TEST(ClosedLoop, ADwellThatBreaksKeepsItsPeaks) {
 }
 
 TEST(ClosedLoop, PureFeedbackLeavesAStandingOffset) {
-  json study = NominalStudy();
+  json study = NominalSimulationStudy();
   study["control"]["sdre"]["feedforward"] = false;
-  const RunOutput run = Simulate(study);
+  const RecordedRun run = RecordStudy(study);
   EXPECT_FALSE(run.metrics.captured);
   // Holding the grip point takes ≈ 6.5 N; without feedforward only an error can produce it,
   // so the grip points stay apart by far more than the 1 cm capture tolerance.
@@ -163,11 +140,11 @@ TEST(ClosedLoop, WheelMomentumFollowsTheSteadyTrackingLaw) {
   // No misalignment: thrust exerts no torque, the chaser's total angular momentum stays at its
   // initial value H_I(0) (zero: at rest, empty wheels), and once the chaser tracks the debris
   // h_w_C = R_CI·H_I − I_C·w_CI_C (MODEL.md).
-  json study = NominalStudy();
+  json study = NominalSimulationStudy();
   study["chaser"]["misalignment"]["magnitude_mm"] = 0;
   study["simulation"]["stop_at_capture"] = false;
   study["simulation"]["duration_s"] = 450;
-  const RunOutput run = Simulate(study);
+  const RecordedRun run = RecordStudy(study);
   ASSERT_TRUE(run.metrics.captured) << run.metrics.message;
   const Matrix3d I_C = 2.2 * Matrix3d::Identity();
   const dynamics::PlantState& s0 = run.samples.front().state;
@@ -189,10 +166,10 @@ TEST(ClosedLoop, WheelMomentumFollowsTheSteadyTrackingLaw) {
 }
 
 TEST(ClosedLoop, SaturatedWheelNeverExceedsItsEnvelope) {
-  json study = NominalStudy();
+  json study = NominalSimulationStudy();
   study["actuators"]["wheel_momentum_max_Nms"] = 0.5;
   study["simulation"]["duration_s"] = 200;
-  const RunOutput run = Simulate(study);
+  const RecordedRun run = RecordStudy(study);
   EXPECT_TRUE(run.metrics.saturated);
   EXPECT_GT(run.metrics.saturation_time, 0.0);
   // The radial projection onto the ball is exact up to the rounding of one normalisation.

@@ -7,34 +7,30 @@
 
 #include "sim/simulation.h"
 #include "study/study.h"
+#include "support/studies.h"
+#include "support/tolerances.h"
 
 namespace tumbledock {
 namespace {
 
 using nlohmann::json;
+using test_support::kHalfControlPeriod;
+using test_support::LoadTestStudy;
+using test_support::NominalSimulationStudy;
+using test_support::RunSpec;
+
+constexpr double kHmax = 0.5;  // [N·m·s]
 
 // Paper nominal case; with H_max = 0.5 N·m·s its wheels saturate within the first minute.
 json SaturatingStudy() {
-  return json::parse(R"({
-    "schema_version": 1, "kind": "simulation", "name": "test-saturating",
-    "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
-    "chaser": {"misalignment": {"magnitude_mm": 2, "direction_C": [1, 1, 1]}},
-    "actuators": {"wheel_momentum_max_Nms": 0.5},
-    "control": {"mode": "sdre", "rate_hz": 10},
-    "simulation": {"duration_s": 120, "output_step_s": 1}
-  })");
+  json study = NominalSimulationStudy("test-saturating");
+  study["actuators"]["wheel_momentum_max_Nms"] = kHmax;
+  study["simulation"]["duration_s"] = 120;
+  return study;
 }
-
-sim::RunMetrics RunSpec(const scenario::SimulationSpec& spec) {
-  const dynamics::Plant plant(spec.plant);
-  return sim::Simulate(plant, scenario::InitialPlantState(spec, plant),
-                       scenario::MakeControlLaw(spec, plant), spec.settings);
-}
-
-constexpr double kHmax = 0.5;
 
 TEST(WheelMomentumEvents, LiftedRunFirstCrossingIsTheLimitedRunsSaturationTime) {
-  const study::Study s = study::LoadStudyFromJson(SaturatingStudy(), "test");
+  const study::Study s = LoadTestStudy(SaturatingStudy());
   const sim::RunMetrics limited = RunSpec(s.simulation);
   ASSERT_TRUE(limited.saturated);
 
@@ -53,7 +49,7 @@ TEST(WheelMomentumEvents, LiftedRunFirstCrossingIsTheLimitedRunsSaturationTime) 
 }
 
 TEST(WheelMomentumEvents, EarlyStopEndsTheRunAtTheFirstCrossing) {
-  const study::Study s = study::LoadStudyFromJson(SaturatingStudy(), "test");
+  const study::Study s = LoadTestStudy(SaturatingStudy());
   scenario::SimulationSpec lifted = s.simulation;
   lifted.plant.limits.wheel_momentum.reset();
   lifted.settings.wheel_momentum_threshold = kHmax;
@@ -72,7 +68,7 @@ TEST(WheelMomentumEvents, EarlyStopEndsTheRunAtTheFirstCrossing) {
 TEST(WheelMomentumEvents, UnreachedThresholdChangesNothing) {
   json doc = SaturatingStudy();
   doc["simulation"]["duration_s"] = 20;
-  const study::Study s = study::LoadStudyFromJson(doc, "test");
+  const study::Study s = LoadTestStudy(doc);
   scenario::SimulationSpec spec = s.simulation;
   spec.plant.limits.wheel_momentum.reset();
   const sim::RunMetrics plain = RunSpec(spec);
@@ -89,17 +85,13 @@ TEST(WheelMomentumEvents, UnreachedThresholdChangesNothing) {
 // loading the wheels during the 5 s confirmation dwell (2.43 → 2.45 N·m·s), which lets a limit sit
 // between the peak until capture and the peak of the whole run.
 json CapturingStudy() {
-  return json::parse(R"({
-    "schema_version": 1, "kind": "simulation", "name": "test-capturing",
-    "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
-    "chaser": {"misalignment": {"magnitude_mm": 2, "direction_C": [1, 1, 1]}},
-    "control": {"mode": "sdre", "rate_hz": 10},
-    "simulation": {"duration_s": 600, "output_step_s": 0.1}
-  })");
+  json study = NominalSimulationStudy("test-capturing");
+  study["simulation"]["output_step_s"] = 0.1;
+  return study;
 }
 
 TEST(WheelMomentumEvents, ACrossingOnlyInTheConfirmationDwellNeitherStopsNorCounts) {
-  const study::Study s = study::LoadStudyFromJson(CapturingStudy(), "test");
+  const study::Study s = LoadTestStudy(CapturingStudy());
   const sim::RunMetrics plain = RunSpec(s.simulation);
   ASSERT_TRUE(plain.captured) << plain.message;
   ASSERT_GT(plain.post_capture_peak_wheel_momentum, plain.peak_wheel_momentum);
@@ -120,7 +112,7 @@ TEST(WheelMomentumEvents, ACrossingOnlyInTheConfirmationDwellNeitherStopsNorCoun
 }
 
 TEST(WheelMomentumEvents, ACrossingBeforeCaptureStillStopsTheRun) {
-  const study::Study s = study::LoadStudyFromJson(CapturingStudy(), "test");
+  const study::Study s = LoadTestStudy(CapturingStudy());
   const sim::RunMetrics plain = RunSpec(s.simulation);
   ASSERT_TRUE(plain.captured) << plain.message;
   // Just below the peak until capture: crossed in the approach.
@@ -143,19 +135,17 @@ TEST(WheelMomentumEvents, ACrossingInADwellThatBreaksStopsTheRun) {
   // The crossing happens 0–1.5 s into the nominal dwell; a thrust kick 2 s into it breaks the
   // speed tolerance (20 N on 50 kg for 0.1 s: 4 cm/s against 5 mm/s), so the dwell never
   // confirms: the crossing was part of the approach and the run stops, at the crossing.
-  const study::Study s = study::LoadStudyFromJson(CapturingStudy(), "test");
+  const study::Study s = LoadTestStudy(CapturingStudy());
   const dynamics::Plant plant(s.simulation.plant);
   const dynamics::PlantState initial = scenario::InitialPlantState(s.simulation, plant);
-  std::vector<sim::TrajectorySample> samples;
-  const sim::RunMetrics plain =
-      sim::Simulate(plant, initial, scenario::MakeControlLaw(s.simulation, plant), s.simulation.settings,
-                    [&samples](const sim::TrajectorySample& x) { samples.push_back(x); });
+  const test_support::RecordedRun recorded = test_support::RecordSpec(s.simulation);
+  const sim::RunMetrics& plain = recorded.metrics;
   ASSERT_TRUE(plain.captured) << plain.message;
   const double t_c = plain.capture_time;
   const double t_kick = t_c + 2.0;
   double early_dwell_peak = 0.0;  // max |h_w| over (t_c, t_c + 1.5 s]
-  for (const sim::TrajectorySample& x : samples) {
-    if (x.t > t_c + 0.05 && x.t <= t_c + 1.5) early_dwell_peak = std::max(early_dwell_peak, x.state.h_w_C.norm());
+  for (const sim::TrajectorySample& x : recorded.samples) {
+    if (x.t > t_c + kHalfControlPeriod && x.t <= t_c + 1.5) early_dwell_peak = std::max(early_dwell_peak, x.state.h_w_C.norm());
   }
   ASSERT_GT(early_dwell_peak, plain.peak_wheel_momentum);
   const double limit = 0.5 * (plain.peak_wheel_momentum + early_dwell_peak);
@@ -167,7 +157,7 @@ TEST(WheelMomentumEvents, ACrossingInADwellThatBreaksStopsTheRun) {
   const sim::ControlLaw kicked = [&](double t, const dynamics::PlantState& state,
                                      const control::ControlStep* previous) {
     control::ControlStep step = sdre(t, state, previous);
-    if (std::abs(t - t_kick) < 0.05) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
+    if (std::abs(t - t_kick) < kHalfControlPeriod) step.command.F_C += Vector3d(20.0, 0.0, 0.0);
     return step;
   };
   const sim::RunMetrics m = sim::Simulate(plant, initial, kicked, watched.settings);
