@@ -55,6 +55,8 @@ const char* ToString(Sampling sampling);
 
 /// One axis of a sweep grid: a scalar parameter and the values it takes (in order).
 struct GridAxis {
+  /// Evenly spaced values of an axis given as min and max without a number of points.
+  static constexpr long kDefaultPoints = 11;
   std::string name;
   std::vector<double> values;
 };

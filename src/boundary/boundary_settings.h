@@ -67,11 +67,14 @@ struct BoundaryVerificationSpec {
   /// finder, not the surface. Default: spin tolerance / (outside_factor − 1).
   double min_spin_deg_s = 0.0;
   /// The independent search (boundary/boundary_study.h): shifted-Sobol points under its own
-  /// seed (default 16 per searched coordinate), BOBYQA polishes from its best points and the
-  /// evaluations of each (default 10 per searched coordinate).
+  /// seed, BOBYQA polishes from its best points and the evaluations of each. The study's
+  /// defaults scale with the inner search's coordinates: the check must search at least as hard
+  /// per coordinate as an adequate inner search (search/search_settings.h).
   long independent_samples = 0;
   int independent_polishes = 2;
   long independent_polish_evaluations = 0;
+  static constexpr long kIndependentSamplesPerCoordinate = 16;
+  static constexpr long kPolishEvaluationsPerCoordinate = 10;
   /// Root searches again per point after counterexamples, before the point is unresolved.
   int max_corrections = 2;
   /// Verification rounds that may add boundary points where the previous round misclassified a
@@ -82,14 +85,21 @@ struct BoundaryVerificationSpec {
 struct BoundarySpec {
   std::vector<BoundaryCoordinate> coordinates;
   BoundaryDesign design = BoundaryDesign::kGrid;
-  long points = 0;                      ///< boundary points planned (grid: product of sizes)
-  RootSettings spin;          ///< along the spin magnitude [deg/s]
+  long points = 16;  ///< boundary points planned: sobol/lhs; grid: the product of the coordinates'
+  /// The root search along the spin magnitude [deg/s] (the study's boundary/spin_deg_s).
+  RootSettings spin = {.x_lo = 10.0,
+                       .x_hi = 25.0,
+                       .x_min = 0.0,
+                       .x_max = 60.0,
+                       .expand_factor = 1.6,
+                       .x_tolerance_abs = 0.1,
+                       .max_evaluations = 16};
   double stop_margin = 0.05;            ///< runs stop above H_max·(1 + ε)
   bool stop_at_first_saturation = true; ///< the inner search ends at its first saturating run
   BoundaryFitSpec fit;
   BoundaryVerificationSpec verification;
   double wheel_momentum_max = 1.0;      ///< H_max of the study [N·m·s]
-  std::string reference_label;          ///< optional reference spin on the plots
+  std::string reference_label = "reference";  ///< legend of the optional reference spin
   std::optional<double> reference_spin_deg_s;
   /// The fit model spec (coordinates, constants from the base simulation).
   SurfaceModelSpec SurfaceModel(const scenario::SimulationSpec& base) const;

@@ -26,6 +26,7 @@ std::string Known() {
 
 boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& base,
                               const SearchSpec& inner) {
+  const BoundarySpec defaults;  // the fallbacks below (boundary/boundary_settings.h)
   BoundarySpec b;
   if (!r.Has("/boundary")) {
     r.AddIssue("/boundary", "a boundary study needs a boundary section (coordinates, spin range)");
@@ -41,7 +42,7 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
   // Coordinates.
   const json& section = r.document().at(json::json_pointer("/boundary"));
   const std::string design =
-      r.Choice("/boundary/design", "grid", {"grid", "sobol", "lhs"});
+      r.Choice("/boundary/design", ToString(defaults.design), {"grid", "sobol", "lhs"});
   b.design = design == "sobol" ? BoundaryDesign::kSobol
              : design == "lhs" ? BoundaryDesign::kLatinHypercube
                                : BoundaryDesign::kGrid;
@@ -67,7 +68,7 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
                                     " must be above min = " + std::to_string(c.min));
       }
       if (b.design == BoundaryDesign::kGrid) {
-        c.points = r.Integer(at + "/points", 3, Bounds{1.0, std::nullopt, 1000.0});
+        c.points = r.Integer(at + "/points", c.points, Bounds{1.0, std::nullopt, 1000.0});
       } else if (r.Has(at + "/points")) {
         r.AddIssue(at + "/points", "per-coordinate points belong to the grid design; a " + design +
                                        " design takes boundary/points");
@@ -82,34 +83,37 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
     b.points = 1;
     for (const BoundaryCoordinate& c : b.coordinates) b.points *= c.points;
   } else {
-    b.points = r.Integer("/boundary/points", 16, Bounds{1.0, std::nullopt, 100000.0});
+    b.points = r.Integer("/boundary/points", defaults.points, Bounds{1.0, std::nullopt, 100000.0});
   }
 
   // Root finder along the spin magnitude [deg/s].
   const std::string s = "/boundary/spin_deg_s";
-  b.spin.x_min = r.Number(s + "/min", 0.0, Bounds::NonNegative());
-  b.spin.x_max = r.Number(s + "/max", 60.0, Bounds::Positive());
-  b.spin.x_lo = r.Number(s + "/initial_lower", 10.0, Bounds::NonNegative());
-  b.spin.x_hi = r.Number(s + "/initial_upper", 25.0, Bounds::Positive());
-  b.spin.x_tolerance_abs = r.Number(s + "/tolerance", 0.1, Bounds::Positive());
-  b.spin.max_evaluations =
-      static_cast<int>(r.Integer(s + "/max_evaluations", 16, Bounds{2.0, std::nullopt, 1000.0}));
-  b.spin.expand_factor = r.Number(s + "/expand_factor", 1.6, Bounds{std::nullopt, 1.0, 100.0});
+  const boundary::RootSettings& spin = defaults.spin;
+  b.spin.x_min = r.Number(s + "/min", spin.x_min, Bounds::NonNegative());
+  b.spin.x_max = r.Number(s + "/max", spin.x_max, Bounds::Positive());
+  b.spin.x_lo = r.Number(s + "/initial_lower", spin.x_lo, Bounds::NonNegative());
+  b.spin.x_hi = r.Number(s + "/initial_upper", spin.x_hi, Bounds::Positive());
+  b.spin.x_tolerance_abs = r.Number(s + "/tolerance", spin.x_tolerance_abs, Bounds::Positive());
+  b.spin.max_evaluations = static_cast<int>(
+      r.Integer(s + "/max_evaluations", spin.max_evaluations, Bounds{2.0, std::nullopt, 1000.0}));
+  b.spin.expand_factor =
+      r.Number(s + "/expand_factor", spin.expand_factor, Bounds{std::nullopt, 1.0, 100.0});
   if (!(b.spin.x_min <= b.spin.x_lo && b.spin.x_lo < b.spin.x_hi && b.spin.x_hi <= b.spin.x_max)) {
     r.AddIssue(s, "needs min <= initial_lower < initial_upper <= max [deg/s]");
   }
-  b.stop_margin = r.Number("/boundary/stop_margin", 0.05, Bounds::NonNegative());
-  b.stop_at_first_saturation = r.Boolean("/boundary/stop_at_first_saturation", true);
+  b.stop_margin = r.Number("/boundary/stop_margin", defaults.stop_margin, Bounds::NonNegative());
+  b.stop_at_first_saturation =
+      r.Boolean("/boundary/stop_at_first_saturation", defaults.stop_at_first_saturation);
 
   // Fit.
-  const std::string model = r.Choice("/boundary/fit/model", "polynomial",
+  const std::string model = r.Choice("/boundary/fit/model", ToString(defaults.fit.model),
                                      {"polynomial", "tracking_plus_misalignment"});
   b.fit.model = model == "polynomial" ? boundary::SurfaceModelKind::kPolynomial
                                       : boundary::SurfaceModelKind::kTrackingPlusMisalignment;
   if (b.fit.model == boundary::SurfaceModelKind::kPolynomial) {
     // Read (and so recorded in the resolved study) only for the polynomial: the resolved study
     // of a physical-model fit must load again.
-    b.fit.degree = static_cast<int>(r.Integer("/boundary/fit/degree", 2));
+    b.fit.degree = static_cast<int>(r.Integer("/boundary/fit/degree", defaults.fit.degree));
     if (b.fit.degree < 0 || b.fit.degree > 12) {
       r.AddIssue("/boundary/fit/degree", "a polynomial's total degree must be 0..12, got " +
                                              std::to_string(b.fit.degree));
@@ -142,14 +146,17 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
       }
     }
   }
-  b.fit.exclude_below_deg_s =
-      r.Number("/boundary/fit/exclude_below_deg_s", 0.0, Bounds::NonNegative());
-  const std::string loss = r.Choice("/boundary/fit/loss", "squared", {"squared", "huber", "cauchy"});
+  b.fit.exclude_below_deg_s = r.Number("/boundary/fit/exclude_below_deg_s",
+                                       defaults.fit.exclude_below_deg_s, Bounds::NonNegative());
+  const std::string loss = r.Choice("/boundary/fit/loss", ToString(defaults.fit.loss),
+                                    {"squared", "huber", "cauchy"});
   b.fit.loss = loss == "huber"    ? boundary::LossKind::kHuber
                : loss == "cauchy" ? boundary::LossKind::kCauchy
                                   : boundary::LossKind::kSquared;
-  b.fit.loss_scale = r.Number("/boundary/fit/loss_scale_deg_s", 1.0, Bounds::Positive());
-  b.fit.cv_folds = static_cast<int>(r.Integer("/boundary/fit/cv_folds", 4, Bounds{0.0, std::nullopt, 1000.0}));
+  b.fit.loss_scale =
+      r.Number("/boundary/fit/loss_scale_deg_s", defaults.fit.loss_scale, Bounds::Positive());
+  b.fit.cv_folds = static_cast<int>(
+      r.Integer("/boundary/fit/cv_folds", defaults.fit.cv_folds, Bounds{0.0, std::nullopt, 1000.0}));
   if (b.fit.cv_folds == 1) r.AddIssue("/boundary/fit/cv_folds", "k-fold needs k >= 2 (0: none)");
   if (!r.HasIssues()) {
     const boundary::SurfaceModelSpec m = b.SurfaceModel(base);
@@ -165,9 +172,12 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
 
   // Verification.
   const std::string v = "/boundary/verification";
-  b.verification.points = r.Integer(v + "/points", 6, Bounds{0.0, std::nullopt, 100000.0});
-  b.verification.inside_factor = r.Number(v + "/inside_factor", 0.97, Bounds{std::nullopt, 0.0, 1.0});
-  b.verification.outside_factor = r.Number(v + "/outside_factor", 1.03, Bounds{1.0, std::nullopt, 10.0});
+  const boundary::BoundaryVerificationSpec& check = defaults.verification;
+  b.verification.points = r.Integer(v + "/points", check.points, Bounds{0.0, std::nullopt, 100000.0});
+  b.verification.inside_factor =
+      r.Number(v + "/inside_factor", check.inside_factor, Bounds{std::nullopt, 0.0, 1.0});
+  b.verification.outside_factor =
+      r.Number(v + "/outside_factor", check.outside_factor, Bounds{1.0, std::nullopt, 10.0});
   b.verification.min_spin_deg_s =
       r.Number(v + "/min_spin_deg_s",
                b.verification.outside_factor > 1.0
@@ -175,20 +185,22 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
                    : 0.0,
                Bounds::NonNegative());
   b.verification.refinement_rounds = static_cast<int>(
-      r.Integer(v + "/refinement_rounds", 2, Bounds{0.0, std::nullopt, 10.0}));
+      r.Integer(v + "/refinement_rounds", check.refinement_rounds, Bounds{0.0, std::nullopt, 10.0}));
   {
     // Defaults scale with the inner search's dimension: the check must search at least as hard
     // per coordinate as an adequate inner search (search/search_settings.h).
     const long dims = std::max(1, inner.uncertain.Dimensions());
     const std::string at = v + "/independent";
     b.verification.independent_samples =
-        r.Integer(at + "/samples", 16 * dims, Bounds{0.0, std::nullopt, 1.0e6});
+        r.Integer(at + "/samples", check.kIndependentSamplesPerCoordinate * dims,
+                  Bounds{0.0, std::nullopt, 1.0e6});
     b.verification.independent_polishes = static_cast<int>(
-        r.Integer(at + "/polishes", 2, Bounds{0.0, std::nullopt, 100.0}));
+        r.Integer(at + "/polishes", check.independent_polishes, Bounds{0.0, std::nullopt, 100.0}));
     b.verification.independent_polish_evaluations =
-        r.Integer(at + "/polish_evaluations", 10 * dims, Bounds{0.0, std::nullopt, 1.0e6});
+        r.Integer(at + "/polish_evaluations", check.kPolishEvaluationsPerCoordinate * dims,
+                  Bounds{0.0, std::nullopt, 1.0e6});
     b.verification.max_corrections = static_cast<int>(
-        r.Integer(at + "/max_corrections", 2, Bounds{0.0, std::nullopt, 20.0}));
+        r.Integer(at + "/max_corrections", check.max_corrections, Bounds{0.0, std::nullopt, 20.0}));
     if (b.verification.independent_samples == 0 && b.verification.independent_polishes == 0) {
       r.AddIssue(at, "the independent search needs samples or polishes");
     }
@@ -201,7 +213,7 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
   }
 
   if (r.Has("/boundary/reference")) {
-    b.reference_label = r.String("/boundary/reference/label", "reference");
+    b.reference_label = r.String("/boundary/reference/label", defaults.reference_label);
     b.reference_spin_deg_s = r.RequiredNumber("/boundary/reference/spin_deg_s", Bounds::Positive());
   }
 

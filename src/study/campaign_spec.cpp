@@ -111,7 +111,8 @@ analysis::GridAxis ReadAxis(StudyReader& r, const std::string& name, const CaseP
   }
   const double lo = r.RequiredNumber(at + "/min", BoundsOf(info.range));
   const double hi = r.RequiredNumber(at + "/max", BoundsOf(info.range));
-  const long points = r.Integer(at + "/points", 11, Bounds{1.0, std::nullopt, 100000.0});
+  const long points =
+      r.Integer(at + "/points", analysis::GridAxis::kDefaultPoints, Bounds{1.0, std::nullopt, 100000.0});
   if (lo > hi) {
     r.AddIssue(at + "/min", "min = " + std::to_string(lo) + " is above max = " +
                                 std::to_string(hi) + "; swap them");
@@ -130,7 +131,7 @@ analysis::GridAxis ReadAxis(StudyReader& r, const std::string& name, const CaseP
 }  // namespace
 
 analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uint64_t seed) {
-  analysis::CampaignDesign design;
+  analysis::CampaignDesign design;  // its in-class defaults are the fallbacks below
   design.seed = seed;
   design.kind = sweep ? analysis::CampaignKind::kSweep : analysis::CampaignKind::kMonteCarlo;
   if (!r.Has("/campaign")) {
@@ -170,9 +171,10 @@ analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uin
   if (section.contains("grid")) {
     r.AddIssue("/campaign/grid", "a grid belongs to kind sweep; a montecarlo draws parameters");
   }
-  design.cases = r.Integer("/campaign/cases", 0, Bounds{1.0, std::nullopt, 1.0e7});
+  design.cases = r.Integer("/campaign/cases", design.cases, Bounds{1.0, std::nullopt, 1.0e7});
   if (!r.Has("/campaign/cases")) r.AddIssue("/campaign/cases", "missing: the number of cases N");
-  const std::string sampling = r.Choice("/campaign/sampling", "random", {"random", "lhs", "sobol"});
+  const std::string sampling =
+      r.Choice("/campaign/sampling", ToString(design.sampling), {"random", "lhs", "sobol"});
   design.sampling = sampling == "lhs"     ? analysis::Sampling::kLatinHypercube
                     : sampling == "sobol" ? analysis::Sampling::kSobol
                                           : analysis::Sampling::kRandom;

@@ -7,7 +7,8 @@ namespace tumbledock::study {
 using feasibility::FeasibilitySpec;
 
 feasibility::FeasibilitySpec ReadFeasibilitySpec(StudyReader& r, double duration) {
-  FeasibilitySpec spec;
+  FeasibilitySpec spec;  // its in-class defaults are the fallbacks below
+  // Derived default: the simulation's time limit (later captures are never seen).
   spec.capture_time_max = r.Number("/feasibility/requirements/capture_time_max_s", duration,
                                    Bounds::Positive());
   if (spec.capture_time_max > duration * (1.0 + 1e-12)) {
@@ -18,12 +19,12 @@ feasibility::FeasibilitySpec ReadFeasibilitySpec(StudyReader& r, double duration
     r.AddIssue("/feasibility/requirements/capture_time_max_s", m.str());
   }
   spec.delta_v_max = r.OptionalNumber("/feasibility/requirements/delta_v_max_m_s", Bounds::Positive());
-  spec.margin_required = r.Number("/feasibility/requirements/margin_required", 0.1,
-                                  Bounds{0.0, std::nullopt, 0.99});
-  spec.parts.montecarlo = r.Boolean("/feasibility/parts/montecarlo", true);
-  spec.parts.worstcase = r.Boolean("/feasibility/parts/worstcase", true);
-  spec.parts.boundary = r.Boolean("/feasibility/parts/boundary", true);
-  spec.parts.sizing = r.Boolean("/feasibility/parts/sizing", true);
+  spec.margin_required = r.Number("/feasibility/requirements/margin_required",
+                                  spec.margin_required, Bounds{0.0, std::nullopt, 0.99});
+  spec.parts.montecarlo = r.Boolean("/feasibility/parts/montecarlo", spec.parts.montecarlo);
+  spec.parts.worstcase = r.Boolean("/feasibility/parts/worstcase", spec.parts.worstcase);
+  spec.parts.boundary = r.Boolean("/feasibility/parts/boundary", spec.parts.boundary);
+  spec.parts.sizing = r.Boolean("/feasibility/parts/sizing", spec.parts.sizing);
   if (!r.Has("/actuators/wheel_momentum_max_Nms") ||
       r.document().at(nlohmann::json::json_pointer("/actuators/wheel_momentum_max_Nms")).is_null()) {
     r.AddIssue("/actuators/wheel_momentum_max_Nms",

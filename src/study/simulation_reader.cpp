@@ -4,8 +4,6 @@
 #include <memory>
 
 #include "core/constants.h"
-#include "control/sdre_weights.h"
-#include "math/rotation.h"
 
 namespace tumbledock::study {
 
@@ -16,9 +14,17 @@ using scenario::SimulationSpec;
 
 namespace {
 
-constexpr double kDefaultAltitude = 750.0e3;  ///< [m] paper Table I ("Attitude, km 750")
+/// Every fallback is the default-constructed spec's (scenario/simulation_spec.h), stated in the
+/// study's units: its degrees come back exactly from radians (the defaults test checks it).
+const SimulationSpec kDefaults;
 
 Vector3d Degrees(const Vector3d& v) { return v * kDegToRad; }
+Vector3d InDegrees(const Vector3d& v) { return v / kDegToRad; }
+
+constexpr EnumName<dynamics::WheelEnvelope> kEnvelopes[] = {
+    {dynamics::WheelEnvelope::kBall, "ball"}, {dynamics::WheelEnvelope::kBox, "box"}};
+constexpr EnumName<ControlMode> kControlModes[] = {
+    {ControlMode::kNone, "none"}, {ControlMode::kConstant, "constant"}, {ControlMode::kSdre, "sdre"}};
 
 /// A thrust-line offset given as magnitude [mm] and a direction in C (normalised here).
 Vector3d ReadOffset(StudyReader& r, const std::string& at, double default_mm,
@@ -36,17 +42,19 @@ Vector3d ReadOffset(StudyReader& r, const std::string& at, double default_mm,
 }
 
 dynamics::OrbitElements ReadOrbit(StudyReader& r) {
+  const dynamics::OrbitElements& d = kDefaults.plant.orbit;
   dynamics::OrbitElements o;
-  o.mu = r.Number("/orbit/mu_m3_s2", kEarthMu, Bounds::Positive());
-  o.semi_major_axis = r.Number("/orbit/semi_major_axis_m", kEarthRadius + kDefaultAltitude,
-                               Bounds::Positive());
-  o.eccentricity = r.Number("/orbit/eccentricity", 0.03, Bounds{0.0, std::nullopt, 0.99});
-  o.inclination = r.Number("/orbit/inclination_deg", 70.0, Bounds::Closed(0, 180)) * kDegToRad;
-  o.raan = r.Number("/orbit/raan_deg", 50.0, Bounds::Closed(-360, 360)) * kDegToRad;
-  o.argument_of_perigee =
-      r.Number("/orbit/argument_of_perigee_deg", 80.0, Bounds::Closed(-360, 360)) * kDegToRad;
-  o.true_anomaly_at_epoch =
-      r.Number("/orbit/true_anomaly_deg", 0.0, Bounds::Closed(-360, 360)) * kDegToRad;
+  o.mu = r.Number("/orbit/mu_m3_s2", d.mu, Bounds::Positive());
+  o.semi_major_axis = r.Number("/orbit/semi_major_axis_m", d.semi_major_axis, Bounds::Positive());
+  o.eccentricity = r.Number("/orbit/eccentricity", d.eccentricity, Bounds{0.0, std::nullopt, 0.99});
+  o.inclination = r.Number("/orbit/inclination_deg", d.inclination / kDegToRad,
+                           Bounds::Closed(0, 180)) * kDegToRad;
+  o.raan = r.Number("/orbit/raan_deg", d.raan / kDegToRad, Bounds::Closed(-360, 360)) * kDegToRad;
+  o.argument_of_perigee = r.Number("/orbit/argument_of_perigee_deg",
+                                   d.argument_of_perigee / kDegToRad,
+                                   Bounds::Closed(-360, 360)) * kDegToRad;
+  o.true_anomaly_at_epoch = r.Number("/orbit/true_anomaly_deg", d.true_anomaly_at_epoch / kDegToRad,
+                                     Bounds::Closed(-360, 360)) * kDegToRad;
   const double perigee = o.semi_major_axis * (1.0 - o.eccentricity);
   if (perigee <= kEarthRadius) {
     r.AddIssue("/orbit", "perigee radius " + std::to_string(perigee) +
@@ -56,6 +64,7 @@ dynamics::OrbitElements ReadOrbit(StudyReader& r) {
 }
 
 dynamics::DebrisModel ReadDebris(StudyReader& r) {
+  const dynamics::DebrisModel& defaults = kDefaults.plant.debris;
   dynamics::DebrisModel d;
   // Either principal moments or the cylinder ratio k of MODEL.md: I_D = diag(k·Izz, k·Izz, Izz).
   const bool has_inertia = r.Has("/debris/inertia_kg_m2");
@@ -64,92 +73,94 @@ dynamics::DebrisModel ReadDebris(StudyReader& r) {
     r.AddIssue("/debris/inertia_ratio", "give either inertia_kg_m2 or inertia_ratio, not both");
   }
   if (has_ratio) {
-    const double k = r.Number("/debris/inertia_ratio", 1.0, Bounds::Positive());
-    const double Izz = r.Number("/debris/axial_inertia_kg_m2", 1.1, Bounds::Positive());
+    const double k = r.RequiredNumber("/debris/inertia_ratio", Bounds::Positive());
+    const double Izz =
+        r.Number("/debris/axial_inertia_kg_m2", defaults.inertia_D(2, 2), Bounds::Positive());
     d.inertia_D = Vector3d(k * Izz, k * Izz, Izz).asDiagonal();
     if (k < 0.5) {
       r.AddIssue("/debris/inertia_ratio", "k = " + std::to_string(k) + " < 0.5 violates the "
                                           "triangle inequality of a rigid body (2·k·Izz ≥ Izz)");
     }
   } else {
-    d.inertia_D = r.Inertia("/debris/inertia_kg_m2", 1.1 * Matrix3d::Identity(), true);
+    d.inertia_D = r.Inertia("/debris/inertia_kg_m2", defaults.inertia_D, true);
   }
-  d.grip_D = r.Vector3("/debris/grip_point_m", Vector3d(1, 0, 1));
+  d.grip_D = r.Vector3("/debris/grip_point_m", defaults.grip_D);
   return d;
 }
 
 dynamics::ChaserModel ReadChaser(StudyReader& r) {
+  const dynamics::ChaserModel& d = kDefaults.plant.chaser;
   dynamics::ChaserModel c;
-  c.mass = r.Number("/chaser/mass_kg", 50.0, Bounds::Positive());
-  c.inertia_C = r.Inertia("/chaser/inertia_kg_m2", 2.2 * Matrix3d::Identity(), false);
-  c.grip_C = r.Vector3("/chaser/grip_point_m", Vector3d(1, 1, 0));
-  c.thrust_offset_C = ReadOffset(r, "/chaser/misalignment", 2.0, Vector3d(1, 1, 1));
+  c.mass = r.Number("/chaser/mass_kg", d.mass, Bounds::Positive());
+  c.inertia_C = r.Inertia("/chaser/inertia_kg_m2", d.inertia_C, false);
+  c.grip_C = r.Vector3("/chaser/grip_point_m", d.grip_C);
+  c.thrust_offset_C = ReadOffset(r, "/chaser/misalignment", scenario::kDefaultMisalignmentMm,
+                                 scenario::DefaultMisalignmentDirection_C());
   return c;
 }
 
 dynamics::ActuatorLimits ReadLimits(StudyReader& r) {
   dynamics::ActuatorLimits l;
   l.wheel_momentum = r.OptionalNumber("/actuators/wheel_momentum_max_Nms", Bounds::Positive());
-  l.envelope = r.Choice("/actuators/envelope", "ball", {"ball", "box"}) == "box"
-                   ? dynamics::WheelEnvelope::kBox
-                   : dynamics::WheelEnvelope::kBall;
+  l.envelope = ReadEnum(r, "/actuators/envelope", kDefaults.plant.limits.envelope, kEnvelopes);
   l.wheel_torque = r.OptionalNumber("/actuators/wheel_torque_max_Nm", Bounds::Positive());
   l.thrust_per_axis = r.OptionalNumber("/actuators/thrust_max_N", Bounds::Positive());
   return l;
 }
 
 InitialConditions ReadInitial(StudyReader& r) {
+  const InitialConditions& d = kDefaults.initial;
   InitialConditions ic;
-  ic.q_DO = r.UnitQuaternion("/debris/attitude_q_DO", math::IdentityQuaternion());
-  ic.w_DI_D = Degrees(r.Vector3("/debris/spin_deg_s", Vector3d(10, -10, 20)));
-  ic.q_CD = r.UnitQuaternion("/initial/attitude_q_CD", math::IdentityQuaternion());
-  ic.w_CI_C = Degrees(r.Vector3("/initial/chaser_rate_deg_s", Vector3d::Zero()));
-  ic.h_w_C = r.Vector3("/initial/wheel_momentum_Nms", Vector3d::Zero());
-  ic.r_CD_O = r.Vector3("/initial/position_m", Vector3d(50, 27, 100));
-  ic.v_CD_O = r.Vector3("/initial/velocity_m_s", Vector3d(0, -2, 0));
+  ic.q_DO = r.UnitQuaternion("/debris/attitude_q_DO", d.q_DO);
+  ic.w_DI_D = Degrees(r.Vector3("/debris/spin_deg_s", InDegrees(d.w_DI_D)));
+  ic.q_CD = r.UnitQuaternion("/initial/attitude_q_CD", d.q_CD);
+  ic.w_CI_C = Degrees(r.Vector3("/initial/chaser_rate_deg_s", InDegrees(d.w_CI_C)));
+  ic.h_w_C = r.Vector3("/initial/wheel_momentum_Nms", d.h_w_C);
+  ic.r_CD_O = r.Vector3("/initial/position_m", d.r_CD_O);
+  ic.v_CD_O = r.Vector3("/initial/velocity_m_s", d.v_CD_O);
   return ic;
 }
 
 ControlSpec ReadControl(StudyReader& r, const dynamics::ChaserModel& chaser) {
+  const ControlSpec& d = kDefaults.control;
   ControlSpec c;
-  const std::string mode = r.Choice("/control/mode", "sdre", {"none", "constant", "sdre"});
-  c.mode = mode == "none" ? ControlMode::kNone
-           : mode == "constant" ? ControlMode::kConstant
-                                : ControlMode::kSdre;
+  c.mode = ReadEnum(r, "/control/mode", d.mode, kControlModes);
   if (c.mode == ControlMode::kConstant) {
-    c.constant_tau_w_C = r.Vector3("/control/constant/wheel_torque_C_Nm", Vector3d::Zero());
-    c.constant_F_O = r.Vector3("/control/constant/thrust_O_N", Vector3d::Zero());
+    c.constant_tau_w_C = r.Vector3("/control/constant/wheel_torque_C_Nm", d.constant_tau_w_C);
+    c.constant_F_O = r.Vector3("/control/constant/thrust_O_N", d.constant_F_O);
   } else if (r.Has("/control/constant")) {
     r.AddIssue("/control/constant", "only meaningful with \"mode\": \"constant\"");
   }
   if (c.mode == ControlMode::kSdre) {
     control::SdreSettings& s = c.sdre;
-    const double r_wheel = r.Number("/control/sdre/R_wheel", 150.0, Bounds::Positive());
-    const double r_thrust =
-        r.Number("/control/sdre/R_thrust", control::kDefaultThrustWeight, Bounds::Positive());
+    // R = diag(R̃·I3, R_F·I3) (control/sdre_weights.h).
+    const double r_wheel = r.Number("/control/sdre/R_wheel", d.sdre.R(0, 0), Bounds::Positive());
+    const double r_thrust = r.Number("/control/sdre/R_thrust", d.sdre.R(3, 3), Bounds::Positive());
     s.R.setZero();
     s.R.diagonal() << r_wheel, r_wheel, r_wheel, r_thrust, r_thrust, r_thrust;
-    s.Q.setIdentity();
+    s.Q = d.sdre.Q;
     if (r.Has("/control/sdre/Q_diagonal")) {
       const nlohmann::json& q = r.document().at(nlohmann::json::json_pointer("/control/sdre/Q_diagonal"));
       if (!q.is_array() || q.size() != 12) {
         r.AddIssue("/control/sdre/Q_diagonal", "expected 12 non-negative numbers");
       } else {
         for (int i = 0; i < 12; ++i) {
-          s.Q(i, i) = r.Number("/control/sdre/Q_diagonal/" + std::to_string(i), 1.0,
-                               Bounds::NonNegative());
+          s.Q(i, i) = r.RequiredNumber("/control/sdre/Q_diagonal/" + std::to_string(i),
+                                       Bounds::NonNegative());
         }
       }
     } else {
+      const Vector12d q = d.sdre.Q.diagonal();
       r.resolved()[nlohmann::json::json_pointer("/control/sdre/Q_diagonal")] =
-          std::vector<double>(12, 1.0);
+          std::vector<double>(q.data(), q.data() + q.size());
     }
-    s.feedforward = r.Boolean("/control/sdre/feedforward", true);
-    s.coupled_input = r.Boolean("/control/sdre/coupled_input", true);
+    s.feedforward = r.Boolean("/control/sdre/feedforward", d.sdre.feedforward);
+    s.coupled_input = r.Boolean("/control/sdre/coupled_input", d.sdre.coupled_input);
     // By default the controller believes in the true misalignment (the paper's assumption).
     const double true_mm = chaser.thrust_offset_C.norm() * 1e3;
     const Vector3d true_dir =
-        true_mm > 0 ? Vector3d(chaser.thrust_offset_C.normalized()) : Vector3d(1, 1, 1);
+        true_mm > 0 ? Vector3d(chaser.thrust_offset_C.normalized())
+                    : scenario::DefaultMisalignmentDirection_C();
     s.assumed_thrust_offset_C = ReadOffset(r, "/control/sdre/assumed_misalignment", true_mm, true_dir);
   } else if (r.Has("/control/sdre")) {
     r.AddIssue("/control/sdre", "only meaningful with \"mode\": \"sdre\"");
@@ -158,23 +169,24 @@ ControlSpec ReadControl(StudyReader& r, const dynamics::ChaserModel& chaser) {
 }
 
 sim::SimulationSettings ReadSettings(StudyReader& r, const dynamics::OrbitElements& orbit) {
+  const sim::SimulationSettings& d = kDefaults.settings;
   sim::SimulationSettings s;
-  const double rate_hz = r.Number("/control/rate_hz", 10.0, Bounds::Positive());
+  const double rate_hz = r.Number("/control/rate_hz", 1.0 / d.control_period, Bounds::Positive());
   s.control_period = 1.0 / rate_hz;
   if (r.Has("/simulation/duration_orbits")) {
     if (r.Has("/simulation/duration_s")) {
       r.AddIssue("/simulation/duration_orbits", "give either duration_s or duration_orbits, not both");
     }
     const double period = 2.0 * kPi * std::sqrt(std::pow(orbit.semi_major_axis, 3) / orbit.mu);
-    const double orbits = r.Number("/simulation/duration_orbits", 1.0, Bounds::Positive());
+    const double orbits = r.RequiredNumber("/simulation/duration_orbits", Bounds::Positive());
     // Whole control periods only: the run ends on the control grid nearest to the request.
     s.duration = std::round(orbits * period / s.control_period) * s.control_period;
   } else {
-    s.duration = r.Number("/simulation/duration_s", 600.0, Bounds::Positive());
+    s.duration = r.Number("/simulation/duration_s", d.duration, Bounds::Positive());
   }
-  s.integration_substeps =
-      static_cast<int>(r.Integer("/simulation/integration_substeps", 1, Bounds::Closed(1, 1000)));
-  s.output_step = r.Number("/simulation/output_step_s", 1.0, Bounds::Positive());
+  s.integration_substeps = static_cast<int>(
+      r.Integer("/simulation/integration_substeps", d.integration_substeps, Bounds::Closed(1, 1000)));
+  s.output_step = r.Number("/simulation/output_step_s", d.output_step, Bounds::Positive());
   const double ratio = s.output_step / s.control_period;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0 - 1e-9) {
     r.AddIssue("/simulation/output_step_s",
@@ -185,15 +197,17 @@ sim::SimulationSettings ReadSettings(StudyReader& r, const dynamics::OrbitElemen
     r.AddIssue("/simulation/duration_s", "more than 1e8 control steps; shorten the run or lower "
                                          "the control rate");
   }
-  s.stop_at_capture = r.Boolean("/simulation/stop_at_capture", true);
-  s.capture.distance = r.Number("/simulation/capture/distance_m", 0.01, Bounds::Positive());
-  s.capture.speed = r.Number("/simulation/capture/speed_m_s", 0.005, Bounds::Positive());
-  s.capture.attitude =
-      r.Number("/simulation/capture/attitude_deg", 0.5, Bounds::Positive()) * kDegToRad;
-  s.capture.rate = r.Number("/simulation/capture/rate_deg_s", 0.05, Bounds::Positive()) * kDegToRad;
-  s.capture.dwell = r.Number("/simulation/capture/dwell_s", 5.0, Bounds::NonNegative());
+  s.stop_at_capture = r.Boolean("/simulation/stop_at_capture", d.stop_at_capture);
+  const sim::CaptureTolerances& c = d.capture;
+  s.capture.distance = r.Number("/simulation/capture/distance_m", c.distance, Bounds::Positive());
+  s.capture.speed = r.Number("/simulation/capture/speed_m_s", c.speed, Bounds::Positive());
+  s.capture.attitude = r.Number("/simulation/capture/attitude_deg", c.attitude / kDegToRad,
+                                Bounds::Positive()) * kDegToRad;
+  s.capture.rate =
+      r.Number("/simulation/capture/rate_deg_s", c.rate / kDegToRad, Bounds::Positive()) * kDegToRad;
+  s.capture.dwell = r.Number("/simulation/capture/dwell_s", c.dwell, Bounds::NonNegative());
   s.divergence_distance =
-      r.Number("/simulation/divergence_distance_m", 1.0e5, Bounds::Positive());
+      r.Number("/simulation/divergence_distance_m", d.divergence_distance, Bounds::Positive());
   return s;
 }
 

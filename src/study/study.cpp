@@ -21,7 +21,7 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   if (!schema_issues.empty()) throw ConfigError(std::move(schema_issues));
 
   StudyReader reader(file, document);
-  Study study;
+  Study study;  // its in-class defaults are the fallbacks below
   study.file = file;
   if (document.contains("$schema")) reader.resolved()["$schema"] = document["$schema"];
   const long version = reader.Integer("/schema_version", kStudySchemaVersion);
@@ -30,16 +30,16 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
                                            std::to_string(kStudySchemaVersion) + ", got " +
                                            std::to_string(version));
   }
-  study.kind = KindNamed(reader.Choice("/kind", "simulation", KindNames()))
-                   .value_or(StudyKind::kSimulation);  // an unknown name is an issue already
+  study.kind = KindNamed(reader.Choice("/kind", ToString(study.kind), KindNames()))
+                   .value_or(study.kind);  // an unknown name is an issue already
   const std::string stem = file.empty() ? "study" : std::filesystem::path(file).stem().string();
   study.name = reader.String("/name", stem);
   if (const std::string problem = StudyNameProblem(study.name); !problem.empty()) {
     reader.AddIssue("/name", (reader.Has("/name") ? "" : "(taken from the file name) ") + problem);
   }
-  study.description = reader.String("/description", "");
-  study.seed = static_cast<std::uint64_t>(
-      reader.Integer("/seed", 1, Bounds{0.0, std::nullopt, 9.0e15}));
+  study.description = reader.String("/description", study.description);
+  study.seed = static_cast<std::uint64_t>(reader.Integer(
+      "/seed", static_cast<long>(study.seed), Bounds{0.0, std::nullopt, 9.0e15}));
   study.simulation = ReadSimulationSpec(reader);
   study.assumed_misalignment_follows_true = !reader.Has("/control/sdre/assumed_misalignment");
   if (study.kind == StudyKind::kFeasibility) {

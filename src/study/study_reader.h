@@ -3,6 +3,7 @@
 /// Every value read (given or defaulted) is written into `resolved()`, the fully resolved
 /// study that each report embeds; every rule broken is collected as a ConfigIssue (all of
 /// them, not just the first) and thrown together by ThrowIfIssues().
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -75,5 +76,29 @@ class StudyReader {
   std::vector<ConfigIssue> issues_;
   std::vector<std::string> warnings_;
 };
+
+/// A study name of an enumeration value.
+template <class E>
+struct EnumName {
+  E value;
+  const char* name;
+};
+
+/// The value named at `pointer`, one of `names`; absent, `fallback` (recorded by its name).
+template <class E, std::size_t N>
+E ReadEnum(StudyReader& reader, const std::string& pointer, E fallback,
+           const EnumName<E> (&names)[N]) {
+  std::vector<std::string> allowed;
+  std::string fallback_name;
+  for (const EnumName<E>& n : names) {
+    allowed.push_back(n.name);
+    if (n.value == fallback) fallback_name = n.name;
+  }
+  const std::string given = reader.Choice(pointer, fallback_name, allowed);
+  for (const EnumName<E>& n : names) {
+    if (given == n.name) return n.value;
+  }
+  return fallback;
+}
 
 }  // namespace tumbledock::study
