@@ -1,3 +1,5 @@
 tumbledock_add_test(study_test SOURCES study_test.cpp DEPS tumbledock::study)
 # The table of study kinds and the section rules it implies (no simulation runs).
 tumbledock_add_test(study_kinds_test SOURCES study_kinds_test.cpp DEPS tumbledock::study)
+# The schema's "default" keywords against what minimal studies resolve, both ways.
+tumbledock_add_test(defaults_test SOURCES defaults_test.cpp DEPS tumbledock::study)
