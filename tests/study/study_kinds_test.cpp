@@ -111,7 +111,9 @@ TEST(StudyKinds, EachKindBindsToItsJobWithItsSections) {
       EXPECT_EQ(w->search.optimiser.max_evaluations, 30);  // Section("search")
       EXPECT_EQ(w->Settings().optimiser.max_evaluations, 30);
     }
-    if (const auto* f = std::get_if<FeasibilityJob>(&job)) EXPECT_EQ(f->study, &s);
+    if (const auto* f = std::get_if<FeasibilityJob>(&job)) {
+      EXPECT_EQ(f->study, &s);
+    }
   }
 }
 
