@@ -52,9 +52,9 @@ function(tumbledock_install_library target export_name)
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-# The *.h of the calling folder into include/tumbledock/<folder> (its path below src/). Globbed
-# for install only (the build lists its sources); CONFIGURE_DEPENDS notices a header added or
-# removed.
+# The *.h of the calling folder except its *_internal.h into include/tumbledock/<folder> (its path
+# below src/). Globbed for install only (the build lists its sources); CONFIGURE_DEPENDS notices a
+# header added or removed.
 function(tumbledock_install_folder_headers folder)
   get_property(done DIRECTORY PROPERTY TUMBLEDOCK_HEADERS_INSTALLED)
   if(done)
@@ -62,6 +62,9 @@ function(tumbledock_install_folder_headers folder)
   endif()
   set_property(DIRECTORY PROPERTY TUMBLEDOCK_HEADERS_INSTALLED TRUE)
   file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  # A folder's *_internal.h is shared by its own sources only (riccati/care_internal.h,
+  # search/optimiser_internal.h): not part of the package.
+  list(FILTER headers EXCLUDE REGEX "_internal\\.h$")
   install(FILES ${headers} DESTINATION ${TUMBLEDOCK_INSTALL_INCLUDEDIR}/${folder})
 endfunction()
 
