@@ -33,7 +33,7 @@ inline constexpr double kCampaignMaxIntervalWidth = 0.30;
 /// Search and campaign evaluate the same point through the same code, but a direction is
 /// re-normalised on the way (v/|v|): a few ulp of the demand, relative.
 inline constexpr double kSearchMarginTolerance = 1e-9;
-/// Stop reasons (substrings of NLopt's, search/optimiser.cpp) that mean the search broke off.
+/// Stop reasons (substrings of NLopt's, search/optimiser_nlopt.cpp) that mean the search broke off.
 const std::vector<std::string>& BadStopReasons();
 
 struct PartQuality {
