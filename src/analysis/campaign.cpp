@@ -14,6 +14,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "analysis/json_values.h"
 #include "engine/batch.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
@@ -29,8 +30,6 @@ using nlohmann::json;
 constexpr double kBarRefresh = 0.25;
 /// A log (not a terminal) gets a line at most this often [s], and at least every 5% of cases.
 constexpr double kLogRefresh = 10.0;
-
-json NumberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json ValueJson(const std::vector<double>& v) {
   if (v.size() == 1) return NumberOrNull(v[0]);

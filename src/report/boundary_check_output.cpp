@@ -1,6 +1,6 @@
 #include "report/boundary_check_output.h"
 
-#include <cmath>
+#include "analysis/json_values.h"
 
 namespace tumbledock::report {
 
@@ -12,8 +12,7 @@ using nlohmann::json;
 
 json SpinEvaluationJson(const SpinEvaluation& e) {
   json j = {{"spin_deg_s", e.spin_deg_s},
-            {"worst_peak_wheel_momentum",
-             std::isfinite(e.worst_peak) ? json(e.worst_peak) : json(nullptr)},
+            {"worst_peak_wheel_momentum", analysis::NumberOrNull(e.worst_peak)},
             {"saturated", e.saturated},
             {"simulations", e.simulations},
             {"worst_parameters", e.worst_parameters},

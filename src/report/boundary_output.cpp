@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "report/boundary_output.h"
+#include "analysis/json_values.h"
 #include "report/boundary_check_output.h"
 #include "core/atomic_file.h"
 #include "report/gnuplot.h"
@@ -18,7 +19,8 @@ namespace {
 
 using nlohmann::json;
 
-json NumberOrNull(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+using analysis::NumberOrNull;
+using analysis::ValueOrNull;
 
 json Coordinates(const boundary::BoundarySpec& b, const std::vector<double>& z) {
   json o = json::object();
@@ -73,7 +75,7 @@ json FitJson(const boundary::BoundarySpec& b, const BoundaryRun& run) {
             {"residual_sigma", fit.residual_sigma},
             {"rms_residual", fit.rms_residual},
             {"max_residual", NumberOrNull(fit.max_residual)},
-            {"cv_rms", fit.cv_rms ? json(*fit.cv_rms) : json(nullptr)},
+            {"cv_rms", ValueOrNull(fit.cv_rms)},
             {"cv_folds", fit.cv_folds},
             {"cv_message", fit.cv_message},
             {"points", fit.points},
@@ -168,7 +170,7 @@ json BoundaryResultJson(const boundary::BoundaryJob& s, const BoundaryRun& run, 
     rounds.push_back({{"round", v.round},
                       {"fitted_points", v.fitted_points},
                       {"fit_rms_residual", v.fit_rms},
-                      {"fit_cv_rms", v.fit_cv_rms ? json(*v.fit_cv_rms) : json(nullptr)},
+                      {"fit_cv_rms", ValueOrNull(v.fit_cv_rms)},
                       {"runs", v.ran},
                       {"correct", v.correct},
                       {"correct_fraction", NumberOrNull(v.CorrectFraction())},

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "analysis/json_values.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
 
@@ -89,8 +90,7 @@ nlohmann::json SimulationResultJson(const sim::RunMetrics& m, const dynamics::Ac
       {"peak_wheel_momentum_axes", ToJson(m.peak_wheel_momentum_axes)},
       {"saturated", m.saturated},
       {"saturation_time_s", m.saturated ? json(m.saturation_time) : json(nullptr)},
-      {"wheel_momentum_limit",
-       limits.wheel_momentum ? json(*limits.wheel_momentum) : json(nullptr)},
+      {"wheel_momentum_limit", analysis::ValueOrNull(limits.wheel_momentum)},
       {"delta_v", m.delta_v},
       {"peak_wheel_torque", m.peak_wheel_torque},
       {"peak_thrust", m.peak_thrust},

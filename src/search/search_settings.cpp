@@ -14,6 +14,17 @@ SearchShape ShapeOf(const std::string& name) {
   return info != nullptr ? info->shape : SearchShape::kScalar;
 }
 
+/// p in place of the parameter of its name, or appended when there is none.
+void Put(std::vector<SearchParameter>& parameters, const SearchParameter& p) {
+  for (SearchParameter& q : parameters) {
+    if (q.name == p.name) {
+      q = p;
+      return;
+    }
+  }
+  parameters.push_back(p);
+}
+
 std::string Str(double v) {
   std::ostringstream o;
   o << v;
@@ -52,13 +63,7 @@ void UncertainSet::Fix(const std::string& name, std::vector<double> value) {
   p.name = name;
   p.shape = ShapeOf(name);
   p.fixed = std::move(value);
-  for (SearchParameter& q : parameters) {
-    if (q.name == name) {
-      q = p;
-      return;
-    }
-  }
-  parameters.push_back(p);
+  Put(parameters, p);
 }
 
 void UncertainSet::SetRange(const std::string& name, double lower, double upper) {
@@ -68,13 +73,7 @@ void UncertainSet::SetRange(const std::string& name, double lower, double upper)
   p.lower = {lower};
   p.upper = {upper};
   if (lower == upper) p.fixed = {lower};
-  for (SearchParameter& q : parameters) {
-    if (q.name == name) {
-      q = p;
-      return;
-    }
-  }
-  parameters.push_back(p);
+  Put(parameters, p);
 }
 
 std::vector<double> CoordinatesOf(const UncertainSet& set, const json& parameters,

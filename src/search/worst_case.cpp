@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/json_values.h"
 #include "search/principal_spin.h"
 #include "scenario/case_parameters.h"
 
@@ -78,7 +79,7 @@ json PointOutcome::ToJson() const {
               {"status", status},
               {"message", message},
               {"peak_demanded_wheel_momentum", peak_demanded_wheel_momentum},
-              {"wheel_momentum_limit", wheel_momentum_limit ? json(*wheel_momentum_limit) : json(nullptr)},
+              {"wheel_momentum_limit", analysis::ValueOrNull(wheel_momentum_limit)},
               {"saturated", saturated},
               {"runaway", runaway},
               {"saturation_time", saturated ? json(saturation_time) : json(nullptr)},
