@@ -15,7 +15,7 @@ add_custom_target(tumbledock_git_commit
 tumbledock_add_library(report
   SOURCES provenance.cpp report_writer.cpp simulation_output.cpp campaign_output.cpp gnuplot.cpp
     html_report.cpp html_text.cpp html_sections.cpp html_figures.cpp boundary_output.cpp
-    boundary_check_output.cpp
+    boundary_figures.cpp boundary_check_output.cpp
   DEPS tumbledock::schema tumbledock::feasibility tumbledock::boundary tumbledock::search
        tumbledock::analysis nlohmann_json::nlohmann_json)
 target_include_directories(tumbledock_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,5 +1,6 @@
 #pragma once
-/// A boundary run's outputs: report.json's result and the figures (gnuplot).
+/// A boundary run's outputs: report.json's result (boundary_output.cpp) and the figures (gnuplot,
+/// boundary_figures.cpp).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
