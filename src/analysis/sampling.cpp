@@ -198,7 +198,7 @@ CaseParameters CaseSampler::Case(long index) const {
         break;
       case DistributionKind::kSphere: {
         const double z = 1.0 - 2.0 * u[d];
-        const double phi = 2.0 * kPi * u[d + 1];
+        const double phi = kTwoPi * u[d + 1];
         const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
         v.value = {rho * std::cos(phi), rho * std::sin(phi), z};
         break;

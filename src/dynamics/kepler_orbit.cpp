@@ -10,8 +10,6 @@
 namespace tumbledock::dynamics {
 namespace {
 
-constexpr double kTwoPi = 2.0 * kPi;
-
 // Reduces an angle to [−π, π); returns the number of whole turns removed.
 double ReduceAngle(double angle, double* turns) {
   const double k = std::floor((angle + kPi) / kTwoPi);

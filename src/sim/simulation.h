@@ -34,6 +34,7 @@
 #include <string>
 
 #include "control/sdre_controller.h"
+#include "core/constants.h"
 #include "dynamics/plant.h"
 
 namespace tumbledock::sim {
@@ -42,8 +43,8 @@ namespace tumbledock::sim {
 struct CaptureTolerances {
   double distance = 0.01;            ///< grip-point distance [m]
   double speed = 0.005;              ///< grip-point relative speed [m/s]
-  double attitude = 0.5 * 3.14159265358979323846 / 180.0;    ///< attitude error [rad]
-  double rate = 0.05 * 3.14159265358979323846 / 180.0;       ///< relative rate [rad/s]
+  double attitude = 0.5 * kDegToRad; ///< attitude error [rad]
+  double rate = 0.05 * kDegToRad;    ///< relative rate [rad/s]
   double dwell = 5.0;                ///< [s]
 };
 

@@ -10,6 +10,7 @@
 #include "boundary/boundary_study.h"
 #include "report/boundary_output.h"
 #include "boundary/point_search.h"
+#include "core/constants.h"
 #include "search/worst_case.h"
 #include "study/study.h"
 
@@ -56,7 +57,7 @@ json CheckStudy() {
 /// Unit vectors spread evenly over the sphere (golden-angle spiral).
 std::vector<std::vector<double>> FibonacciDirections(int n) {
   std::vector<std::vector<double>> out;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  const double golden = kPi * (3.0 - std::sqrt(5.0));
   for (int i = 0; i < n; ++i) {
     const double z = 1.0 - 2.0 * (i + 0.5) / n;
     const double r = std::sqrt(1.0 - z * z);
@@ -118,7 +119,7 @@ TEST(BoundaryCheck, RootMatchesABruteForceInnerMaximumWithTheWorstDirectionOffTh
     ASSERT_EQ(g.worst_direction.size(), 3u);
     const double largest = std::max({std::abs(g.worst_direction[0]), std::abs(g.worst_direction[1]),
                                      std::abs(g.worst_direction[2])});
-    EXPECT_LT(largest, std::cos(20.0 * M_PI / 180.0))
+    EXPECT_LT(largest, std::cos(20.0 * kDegToRad))
         << "worst direction " << g.worst_direction[0] << " " << g.worst_direction[1] << " "
         << g.worst_direction[2];
     // Not optimistic: never above the grid's root (beyond the root tolerance) ...

@@ -7,6 +7,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/constants.h"
+
 namespace tumbledock::boundary {
 namespace {
 
@@ -18,7 +20,7 @@ class Noise {
   double Uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
   double Normal() {
     const double u1 = 1.0 - Uniform(), u2 = Uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
   }
 
  private:
@@ -141,7 +143,7 @@ double TruePhysical(const std::vector<double>& z) {
   const double a = 1.1 + 0.05 * r, b = 3.0 + 0.4 * r, d = z[0], H = 1.0 - 0.04 * d, I = 2.2;
   const double acquisition = H / (a * I);
   const double load = d > 0 ? (-I + std::sqrt(I * I + 4 * b * d * H)) / (2 * b * d) : H / I;
-  return std::min(acquisition, load) * 180.0 / M_PI;
+  return std::min(acquisition, load) * kRadToDeg;
 }
 
 SurfaceModelSpec Physical() {
@@ -184,7 +186,7 @@ TEST(SurfaceFit, PhysicalModelRecoversItsCoefficients) {
     EXPECT_LT((fit.coefficients - truth).cwiseAbs().maxCoeff(), 1e-6) << fit.coefficients.transpose();
     // At d = 0 the model is the acquisition bound H/(a·I); far out the load branch decides.
     EXPECT_NEAR(PredictSurface(m, fit.coefficients, {0.0, 160.0}),
-                1.0 / (1.1 * 2.2) * 180 / M_PI, 1e-6);
+                1.0 / (1.1 * 2.2) * kRadToDeg, 1e-6);
     EXPECT_NEAR(PredictSurface(m, fit.coefficients, {9.0, 130.0}), TruePhysical({9.0, 130.0}), 1e-6);
   }
   // Noisy (σ = 0.1 deg/s): each coefficient within 3.5 of its standard errors (a 99.95% band).
@@ -216,7 +218,7 @@ TEST(SurfaceFit, PhysicalModelWithAQuadraticModulationFollowsAnInteriorExtremum)
   auto truth = [](double k, double d) {
     const double b = 3 + 2 * (k - 1) * (k - 1), H = 1.0 - 0.1 * d, I = 2.2;
     const double load = d > 0 ? (-I + std::sqrt(I * I + 4 * b * d * H)) / (2 * b * d) : H / I;
-    return std::min(H / (1.2 * I), load) * 180.0 / M_PI;
+    return std::min(H / (1.2 * I), load) * kRadToDeg;
   };
   std::vector<std::vector<double>> z;
   std::vector<double> w;
