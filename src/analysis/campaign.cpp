@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/json_values.h"
 #include "engine/batch.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
@@ -23,7 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json NumberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json ValueJson(const std::vector<double>& v) {
   if (v.size() == 1) return NumberOrNull(v[0]);
@@ -43,7 +43,7 @@ json MetricsJson(const CaseOutcome& o) {
       {"saturated", m.saturated},
       {"saturation_time_s", m.saturated ? NumberOrNull(m.saturation_time) : json(nullptr)},
       {"wheel_momentum_limit",
-       o.wheel_momentum_limit ? json(*o.wheel_momentum_limit) : json(nullptr)},
+       ValueOrNull(o.wheel_momentum_limit)},
       {"delta_v", NumberOrNull(m.delta_v)},
       {"peak_wheel_torque", NumberOrNull(m.peak_wheel_torque)},
       {"peak_thrust", NumberOrNull(m.peak_thrust)},

@@ -6,6 +6,8 @@
 #include <map>
 #include <tuple>
 
+#include "analysis/json_values.h"
+
 namespace tumbledock::analysis {
 namespace {
 
@@ -120,7 +122,7 @@ json Summarise(const std::vector<CaseRecord>& records, long planned) {
   json correlation = json::object();
   for (const auto& [name, xy] : columns) {
     const std::optional<double> c = Correlation(xy.first, xy.second);
-    correlation[name] = c ? json(*c) : json(nullptr);
+    correlation[name] = ValueOrNull(c);
   }
 
   json worst_json = nullptr;

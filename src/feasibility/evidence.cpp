@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "analysis/json_values.h"
+
 namespace tumbledock::feasibility {
 namespace {
 
@@ -13,8 +15,6 @@ std::optional<double> NumberAt(const json& j, const char* key) {
   if (!std::isfinite(v)) return std::nullopt;
   return v;
 }
-
-json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 bool IsNumericalFailure(const std::string& status) {
   return status == "riccati_failure" || status == "diverged";
@@ -44,12 +44,12 @@ json EvidenceRecord::ToJson() const {
               {"parameters", parameters},
               {"status", status},
               {"captured", captured},
-              {"capture_time_s", Optional(capture_time)},
+              {"capture_time_s", analysis::ValueOrNull(capture_time)},
               {"not_captured_reason", not_captured_reason},
-              {"peak_wheel_momentum_Nms", Optional(peak_wheel_momentum)},
-              {"peak_wheel_torque_Nm", Optional(peak_wheel_torque)},
-              {"peak_thrust_N", Optional(peak_thrust)},
-              {"delta_v_m_s", Optional(delta_v)},
+              {"peak_wheel_momentum_Nms", analysis::ValueOrNull(peak_wheel_momentum)},
+              {"peak_wheel_torque_Nm", analysis::ValueOrNull(peak_wheel_torque)},
+              {"peak_thrust_N", analysis::ValueOrNull(peak_thrust)},
+              {"delta_v_m_s", analysis::ValueOrNull(delta_v)},
               {"numerical_failure", numerical_failure},
               {"riccati_failures", riccati_failures}};
 }

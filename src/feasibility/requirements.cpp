@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "analysis/json_values.h"
+
 namespace tumbledock::feasibility {
 
 const char* ToString(RequirementStatus status) {
@@ -111,8 +113,8 @@ nlohmann::json Requirement::ToJson(double margin_required) const {
          {"description", description_},
          {"unit", unit_},
          {"required", unbounded_ || !required_ ? json(nullptr) : json(*required_)},
-         {"available", available_ ? json(*available_) : json(nullptr)},
-         {"margin", margin ? json(*margin) : json(nullptr)},
+         {"available", analysis::ValueOrNull(available_)},
+         {"margin", analysis::ValueOrNull(margin)},
          {"status", ToString(Status(margin_required))},
          {"set_by", set_by_},
          {"observations", observations_},

@@ -1,5 +1,6 @@
 #include "feasibility/wheel_verification.h"
 
+#include "analysis/json_values.h"
 #include "scenario/case_parameters.h"
 
 namespace tumbledock::feasibility {
@@ -27,7 +28,7 @@ json WheelVerification::ToJson() const {
   return json{{"verified", verified},
               {"status", status},
               {"captured", captured},
-              {"capture_time_s", capture_time ? json(*capture_time) : json(nullptr)},
+              {"capture_time_s", analysis::ValueOrNull(capture_time)},
               {"saturated", saturated},
               {"peak_wheel_momentum_Nms", peak_wheel_momentum},
               {"peak_wheel_torque_Nm", peak_wheel_torque},

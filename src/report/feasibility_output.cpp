@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "analysis/json_values.h"
 #include "core/atomic_file.h"
 
 namespace tumbledock::report {
@@ -10,7 +11,7 @@ namespace {
 using feasibility::EvidenceRecord;
 using nlohmann::json;
 
-json Optional(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
+json analysis::ValueOrNull(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
 
 /// result.evidence: what the body of evidence holds, per source, and what it leaves out.
 json EvidenceSummary(const std::vector<EvidenceRecord>& evidence, long boundary_simulations) {
@@ -44,11 +45,11 @@ json RecommendationJson(const feasibility::WheelRecommendation& w,
           "run; verified by re-simulating that case with the recommended wheel and the other "
           "limits kept"},
          {"margin", w.margin},
-         {"required_wheel_momentum_Nms", Optional(w.required_wheel_momentum)},
-         {"recommended_wheel_momentum_Nms", Optional(w.recommended_wheel_momentum)},
+         {"required_wheel_momentum_Nms", analysis::ValueOrNull(w.required_wheel_momentum)},
+         {"recommended_wheel_momentum_Nms", analysis::ValueOrNull(w.recommended_wheel_momentum)},
          {"set_by", w.set_by},
-         {"required_wheel_torque_Nm", Optional(w.required_wheel_torque)},
-         {"recommended_wheel_torque_Nm", Optional(w.recommended_wheel_torque)},
+         {"required_wheel_torque_Nm", analysis::ValueOrNull(w.required_wheel_torque)},
+         {"recommended_wheel_torque_Nm", analysis::ValueOrNull(w.recommended_wheel_torque)},
          {"torque_set_by", w.torque_set_by},
          {"captured_records", w.captured_records},
          {"verified", v ? v->verified : false},
