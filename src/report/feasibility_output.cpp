@@ -11,8 +11,6 @@ namespace {
 using feasibility::EvidenceRecord;
 using nlohmann::json;
 
-json analysis::ValueOrNull(const std::optional<double>& x) { return x ? json(*x) : json(nullptr); }
-
 /// result.evidence: what the body of evidence holds, per source, and what it leaves out.
 json EvidenceSummary(const std::vector<EvidenceRecord>& evidence, long boundary_simulations) {
   json by_source = json::object();
