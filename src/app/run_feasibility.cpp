@@ -121,10 +121,6 @@ long Simulations(const Outcome&, const std::vector<EvidenceRecord>& records) {
   return static_cast<long>(records.size());
 }
 
-int ExitCodeOf(const search::SizingResult& z) { return z.verified ? kExitSuccess : kExitFailure; }
-template <class Outcome>
-int ExitCodeOf(const Outcome&) { return kExitSuccess; }
-
 /// Runs one part into its folder and adds its records to the evidence.
 void RunPart(const study::FeasibilityPart& part, const RunContext& context, Composition* c,
              PartOutcome* p) {
@@ -161,9 +157,9 @@ void RunPart(const study::FeasibilityPart& part, const RunContext& context, Comp
         const auto outcome = RunAndWrite(job, target, pc, &written);
         if (!Complete(outcome)) throw std::runtime_error("the part stopped before its last case");
         WriteHumanReport(dir, pc.quiet);
-        if (ExitCodeOf(outcome) != kExitSuccess) {
+        if (ExitCode(outcome) != kExitSuccess) {
           // A negative finding (a sizing whose wheel is not verified): its report holds the numbers.
-          p->message = "the part exited with " + std::to_string(ExitCodeOf(outcome)) +
+          p->message = "the part exited with " + std::to_string(ExitCode(outcome)) +
                        " (a negative finding; see its report.json)";
         }
         p->files = written.result.value("files", json::object());

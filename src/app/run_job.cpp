@@ -93,10 +93,6 @@ std::string Summary(const study::FeasibilityJob&, const feasibility::Feasibility
          (o.LowConfidence() ? " (low confidence)" : "") + " (" + o.assessment.reason + ")";
 }
 
-int ExitCode(const search::SizingResult& z) { return z.verified ? kExitSuccess : kExitFailure; }
-template <class Outcome>
-int ExitCode(const Outcome&) { return kExitSuccess; }
-
 search::WorstCaseSettings SearchSettings(const study::SearchJob& job) { return job.Settings(); }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "analysis/campaign.h"
+#include "app/commands.h"
 #include "boundary/boundary_study.h"
 #include "engine/progress.h"
 #include "feasibility/feasibility_outcome.h"
@@ -50,6 +51,12 @@ feasibility::FeasibilityOutcome Run(const study::FeasibilityJob& job, const RunC
 inline bool Complete(const analysis::CampaignRun& run) { return run.complete; }
 template <class Outcome>
 bool Complete(const Outcome&) { return true; }
+
+/// The exit code an outcome gives (app/commands.h): 1 for a sizing whose recommended wheel is not
+/// verified (a negative finding: its report is still written), else 0.
+inline int ExitCode(const search::SizingResult& z) { return z.verified ? kExitSuccess : kExitFailure; }
+template <class Outcome>
+int ExitCode(const Outcome&) { return kExitSuccess; }
 
 /// Runs `job` and, when its outcome is complete, writes its outputs; `written` receives
 /// report.json's result (null when nothing was written). Gnuplot's complaints are warnings.
