@@ -30,6 +30,7 @@ function(tumbledock_add_library name)
   target_compile_features(tumbledock_${name} PUBLIC cxx_std_20)
   target_link_libraries(tumbledock_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   tumbledock_target_defaults(tumbledock_${name})
+  tumbledock_reuse_pch(tumbledock_${name} tumbledock_pch ${ARG_DEPS} ${ARG_PRIVATE_DEPS})
   # A library outside src/ (test support) is not part of the package.
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   if(folder STREQUAL "" OR folder MATCHES "^\\.\\.")
@@ -88,14 +89,40 @@ function(tumbledock_install_generated_headers target)
   endforeach()
 endfunction()
 
-# tumbledock_add_test(name SOURCES ... DEPS ...): one GoogleTest executable registered with ctest.
+# tumbledock_add_test(name SOURCES ... DEPS ...): GoogleTest sources whose TESTs are registered
+# with ctest under their own names (Suite.Name). name is an OBJECT library: its sources compile
+# with exactly its own DEPS, definitions and options (target_compile_definitions(name ...),
+# add_dependencies(name ...) and target_link_libraries(name ...) work on it as on the executable it
+# used to be). The test sources of one folder link into one executable, <folder>_tests
+# (tumbledock_link_folder_tests, run at the end of the folder): one link and one gtest_main per
+# folder instead of one per source.
 function(tumbledock_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  add_library(${name} OBJECT ${ARG_SOURCES})
+  # Compiled as executable code (-fPIE, as before the merge), not as library code (-fPIC).
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+  target_compile_options(${name} PRIVATE ${CMAKE_CXX_COMPILE_OPTIONS_PIE})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest)
   tumbledock_target_defaults(${name})
   target_compile_definitions(${name} PRIVATE
     TUMBLEDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TUMBLEDOCK_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  tumbledock_reuse_pch(${name} tumbledock_test_pch ${ARG_DEPS})
+  get_property(parts DIRECTORY PROPERTY TUMBLEDOCK_TEST_PARTS)
+  if(NOT parts)
+    cmake_language(DEFER CALL tumbledock_link_folder_tests)
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY TUMBLEDOCK_TEST_PARTS ${name})
+endfunction()
+
+# The executable <folder>_tests of the calling folder's tumbledock_add_test parts, with gtest_main;
+# gtest_discover_tests makes each TEST a ctest test.
+function(tumbledock_link_folder_tests)
+  get_property(parts DIRECTORY PROPERTY TUMBLEDOCK_TEST_PARTS)
+  cmake_path(GET CMAKE_CURRENT_SOURCE_DIR FILENAME folder)
+  set(exe ${folder}_tests)
+  add_executable(${exe})
+  target_link_libraries(${exe} PRIVATE ${parts} GTest::gtest_main)
+  tumbledock_target_defaults(${exe})
+  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
