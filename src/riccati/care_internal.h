@@ -140,6 +140,18 @@ double MaxRealEigenvalueEigen(const MatN<N>& X) {
   }
 }
 
+/// The N of TUMBLEDOCK_RICCATI_FOR_EACH_SIZE.
+#define TUMBLEDOCK_RICCATI_FOR_EACH_N(X) X(1) X(2) X(3) X(6) X(12)
+/// Eigen's real Schur form is the heaviest template of the solvers to compile: instantiated in
+/// every translation unit that finishes a solve, it was half of their compile time (issue 13).
+/// It is instantiated once, in max_real_eigenvalue.cpp, for the N above (the same code, compiled
+/// with the same flags; only called instead of possibly inlined). Any other N is instantiated
+/// where it is used.
+#define TUMBLEDOCK_RICCATI_DECLARE_MAX_REAL_EIGENVALUE_EIGEN(N) \
+  extern template double MaxRealEigenvalueEigen<N>(const MatN<N>&);
+TUMBLEDOCK_RICCATI_FOR_EACH_N(TUMBLEDOCK_RICCATI_DECLARE_MAX_REAL_EIGENVALUE_EIGEN)
+#undef TUMBLEDOCK_RICCATI_DECLARE_MAX_REAL_EIGENVALUE_EIGEN
+
 /// max Re λ(X) of a closed loop: eigenvalues-only Hessenberg QR (spectral_abscissa.h), Eigen's
 /// real Schur form if that does not converge.
 template <int N>
