@@ -16,6 +16,8 @@ option(TUMBLEDOCK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TumbledockHelpers)
 include(TumbledockDependencies)
+# One precompiled header for the libraries, one for the tests (the module says why and how).
+include(TumbledockPrecompiledHeaders)
 
 # The layers of src/, lowest first (docs/architecture.md). A folder may include and link only
 # folders before it in this list; tests/architecture checks every #include against it.
