@@ -4,4 +4,6 @@ tumbledock_add_library(control
     relative_state.cpp
     sdc_factorisation.cpp
     sdre_controller.cpp
+    command_limits.cpp
+    weight_design.cpp
   DEPS tumbledock::riccati tumbledock::dynamics)

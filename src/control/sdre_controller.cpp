@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/command_limits.h"
 #include "core/error.h"
 #include "math/rk4.h"
 
@@ -54,6 +55,12 @@ SdcParameters MakeParameters(const dynamics::Plant& plant, bool coupled_input) {
   p.mu = model.orbit.mu;
   p.coupled_input = coupled_input;
   return p;
+}
+
+// The design input with its force part zeroed: what the attitude feedback alone asks.
+Vector6d WithoutForce(Vector6d v) {
+  v.segment<3>(kInputForce).setZero();
+  return v;
 }
 
 // The believed plant carries the misalignment the controller assumes (used by Predict).
@@ -146,6 +153,29 @@ dynamics::ActuatorCommand SdreController::CommandFromInput(const RelativeKinemat
   return command;
 }
 
+void SdreController::SetCommand(const RelativeKinematics& k, const FeedbackInput& feedback,
+                               ControlStep* step) const {
+  step->u = step->u_ff + feedback.physical;
+  step->command = CommandFromInput(k, step->u);
+  step->demanded_command = step->command;
+  step->wheel_torque_limited = false;
+  step->thrust_limited = false;
+  const dynamics::ActuatorLimits& limits = believed_.model().limits;
+  if (!settings_.scale_into_limits || !HasCommandLimits(limits)) return;
+  step->wheel_torque_limited =
+      limits.wheel_torque && step->command.tau_w_C.cwiseAbs().maxCoeff() > *limits.wheel_torque;
+  step->thrust_limited =
+      limits.thrust_per_axis && step->command.F_C.cwiseAbs().maxCoeff() > *limits.thrust_per_axis;
+  if (!step->wheel_torque_limited && !step->thrust_limited) return;
+  CommandParts parts;
+  parts.u_ff = step->u_ff;
+  parts.tau_feedback_C = feedback.design.segment<3>(kInputTorque);
+  parts.F_coupling_O = feedback.coupling.segment<3>(kInputForce);
+  parts.F_feedback_O = feedback.design.segment<3>(kInputForce);
+  step->u = ScaleIntoLimits(parts, k.R_OC, settings_.assumed_thrust_offset_C, limits).u;
+  step->command = CommandFromInput(k, step->u);
+}
+
 ControlStep SdreController::Compute(double t, const dynamics::PlantState& state) const {
   return Compute(t, state, nullptr);
 }
@@ -204,10 +234,11 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
     }
   }
 
-  Vector6d u_fb = Vector6d::Zero();
-  if (step.gain_valid) u_fb = PhysicalInput(model, -(step.gain * model.x));
-  step.u = step.u_ff + u_fb;
-  step.command = CommandFromInput(k, step.u);
+  Vector6d v_fb = Vector6d::Zero();
+  if (step.gain_valid) v_fb = -(step.gain * model.x);
+  const FeedbackInput feedback{v_fb, PhysicalInput(model, v_fb),
+                               PhysicalInput(model, WithoutForce(v_fb)) - WithoutForce(v_fb)};
+  SetCommand(k, feedback, &step);
 
   if (settings_.feedforward && settings_.hold_period > 0.0) {
     // Hold-aware feedforward: the exogenous terms at the middle of the hold, on the state the
@@ -219,8 +250,7 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
     const Vector6d u_ff_mid = FeedforwardInput(parameters_, model_mid);
     if (u_ff_mid.allFinite() && k_mid.R_OC.allFinite()) {
       step.u_ff = u_ff_mid;
-      step.u = step.u_ff + u_fb;
-      step.command = CommandFromInput(k_mid, step.u);
+      SetCommand(k_mid, feedback, &step);
     }
   }
   return step;

@@ -56,6 +56,10 @@ struct SdreSettings {
   /// Start the Riccati solve from the previous step's P when Compute is given one (docs/sdre.md,
   /// "Warm start"): the same stabilising P to rounding, at a fraction of the cost.
   bool warm_start = true;
+  /// Scale the command into the wheel-torque and thrust limits of the believed plant by priority
+  /// (control/command_limits.h). false: the command ignores the limits and the actuators clip it
+  /// per axis (the runner does), which turns its direction.
+  bool scale_into_limits = true;
   riccati::CareOptions care;
 };
 
@@ -92,6 +96,11 @@ struct ControlStep {
   bool P_change_valid = false;
   bool care_warm_start_rejected = false;  ///< a warm start was tried and did not converge
   bool input_non_finite = false;      ///< x or u_ff was not finite: the command is zero
+  /// The SDRE command before the controller scaled it into the actuator limits it knows
+  /// (τ_w_C, F_C); equal to `command` when no limit binds.
+  dynamics::ActuatorCommand demanded_command;
+  bool wheel_torque_limited = false;  ///< the controller scaled τ_w_C into its per-wheel limit
+  bool thrust_limited = false;        ///< the controller scaled F_C into its per-axis limit
 };
 
 class SdreController {
@@ -146,6 +155,18 @@ class SdreController {
   const dynamics::Plant& believed() const { return believed_; }
 
  private:
+  /// The feedback of one step: the design input v = −K·x, its physical input T·v, and the part of
+  /// T·v that cancels the attitude feedback's push on the grip point (zero force part otherwise).
+  struct FeedbackInput {
+    Vector6d design;
+    Vector6d physical;
+    Vector6d coupling;
+  };
+  /// u = u_ff + T·v and its actuator command at k; scaled into the believed limits by priority
+  /// when they bind and settings_.scale_into_limits (control/command_limits.h).
+  void SetCommand(const RelativeKinematics& k, const FeedbackInput& feedback,
+                  ControlStep* step) const;
+
   dynamics::Plant believed_;
   SdreSettings settings_;
   Matrix6d R_inv_;

@@ -3,7 +3,10 @@
 /// conditions, the control law and the runner's settings. Defaults are MODEL.md's (paper Table I)
 /// and live here, in the structs; study/ only binds a study file's JSON to them.
 /// Everything is SI; non-SI units exist only in study files and reports.
+#include <optional>
+
 #include "control/sdre_controller.h"
+#include "control/weight_design.h"
 #include "core/constants.h"
 #include "dynamics/plant.h"
 #include "sim/simulation.h"
@@ -34,6 +37,9 @@ struct ControlSpec {
   Vector3d constant_tau_w_C = Vector3d::Zero();  ///< [N·m] (mode constant)
   Vector3d constant_F_O = Vector3d::Zero();      ///< thrust commanded in O [N] (mode constant)
   control::SdreSettings sdre;
+  /// Set when sdre.Q and sdre.R were derived by the automatic weight rule (scenario/auto_weights.h,
+  /// the study's "weights": "auto"); none when they were given (or are the paper's).
+  std::optional<control::WeightDesign> auto_weights;
 };
 
 struct SimulationSpec {

@@ -4,6 +4,8 @@
 #include <memory>
 
 #include "core/constants.h"
+#include "core/error.h"
+#include "scenario/auto_weights.h"
 
 namespace tumbledock::study {
 
@@ -23,6 +25,13 @@ Vector3d InDegrees(const Vector3d& v) { return v / kDegToRad; }
 
 constexpr EnumName<dynamics::WheelEnvelope> kEnvelopes[] = {
     {dynamics::WheelEnvelope::kBall, "ball"}, {dynamics::WheelEnvelope::kBox, "box"}};
+/// Where the SDRE weights come from when a study gives none (explicit R_wheel, R_thrust or
+/// Q_diagonal always win): the scenario's automatic rule, or the paper's Q = I12, R̃ = 150,
+/// R_F = 100 (control/sdre_weights.h).
+enum class WeightSource { kAuto, kPaper };
+constexpr EnumName<WeightSource> kWeightSources[] = {{WeightSource::kAuto, "auto"},
+                                                    {WeightSource::kPaper, "paper"}};
+
 constexpr EnumName<ControlMode> kControlModes[] = {
     {ControlMode::kNone, "none"}, {ControlMode::kConstant, "constant"}, {ControlMode::kSdre, "sdre"}};
 
@@ -121,7 +130,47 @@ InitialConditions ReadInitial(StudyReader& r) {
   return ic;
 }
 
-ControlSpec ReadControl(StudyReader& r, const dynamics::ChaserModel& chaser) {
+/// Q and R: explicit values (any of R_wheel, R_thrust, Q_diagonal; the others the paper's), or
+/// by "weights". Returns true when the automatic rule is to set them (once the whole spec is read).
+bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSettings* s) {
+  const bool explicit_values = r.Has("/control/sdre/R_wheel") || r.Has("/control/sdre/R_thrust") ||
+                               r.Has("/control/sdre/Q_diagonal");
+  if (explicit_values && r.Has("/control/sdre/weights")) {
+    r.AddIssue("/control/sdre/weights", "give either \"weights\" or explicit R_wheel, R_thrust, "
+                                        "Q_diagonal, not both");
+  }
+  if (!explicit_values &&
+      ReadEnum(r, "/control/sdre/weights", WeightSource::kAuto, kWeightSources) ==
+          WeightSource::kAuto) {
+    return true;
+  }
+  // R = diag(R̃·I3, R_F·I3) (control/sdre_weights.h).
+  const double r_wheel = r.Number("/control/sdre/R_wheel", d.R(0, 0), Bounds::Positive());
+  const double r_thrust = r.Number("/control/sdre/R_thrust", d.R(3, 3), Bounds::Positive());
+  s->R.setZero();
+  s->R.diagonal() << r_wheel, r_wheel, r_wheel, r_thrust, r_thrust, r_thrust;
+  s->Q = d.Q;
+  if (r.Has("/control/sdre/Q_diagonal")) {
+    const nlohmann::json& q = r.document().at(nlohmann::json::json_pointer("/control/sdre/Q_diagonal"));
+    if (!q.is_array() || q.size() != 12) {
+      r.AddIssue("/control/sdre/Q_diagonal", "expected 12 non-negative numbers");
+    } else {
+      for (int i = 0; i < 12; ++i) {
+        s->Q(i, i) = r.RequiredNumber("/control/sdre/Q_diagonal/" + std::to_string(i),
+                                      Bounds::NonNegative());
+      }
+    }
+  } else {
+    const Vector12d q = d.Q.diagonal();
+    r.resolved()[nlohmann::json::json_pointer("/control/sdre/Q_diagonal")] =
+        std::vector<double>(q.data(), q.data() + q.size());
+  }
+  return false;
+}
+
+/// `auto_weights` is set when the weights are to come from the automatic rule.
+ControlSpec ReadControl(StudyReader& r, const dynamics::ChaserModel& chaser, bool* auto_weights) {
+  *auto_weights = false;
   const ControlSpec& d = kDefaults.control;
   ControlSpec c;
   c.mode = ReadEnum(r, "/control/mode", d.mode, kControlModes);
@@ -133,29 +182,10 @@ ControlSpec ReadControl(StudyReader& r, const dynamics::ChaserModel& chaser) {
   }
   if (c.mode == ControlMode::kSdre) {
     control::SdreSettings& s = c.sdre;
-    // R = diag(R̃·I3, R_F·I3) (control/sdre_weights.h).
-    const double r_wheel = r.Number("/control/sdre/R_wheel", d.sdre.R(0, 0), Bounds::Positive());
-    const double r_thrust = r.Number("/control/sdre/R_thrust", d.sdre.R(3, 3), Bounds::Positive());
-    s.R.setZero();
-    s.R.diagonal() << r_wheel, r_wheel, r_wheel, r_thrust, r_thrust, r_thrust;
-    s.Q = d.sdre.Q;
-    if (r.Has("/control/sdre/Q_diagonal")) {
-      const nlohmann::json& q = r.document().at(nlohmann::json::json_pointer("/control/sdre/Q_diagonal"));
-      if (!q.is_array() || q.size() != 12) {
-        r.AddIssue("/control/sdre/Q_diagonal", "expected 12 non-negative numbers");
-      } else {
-        for (int i = 0; i < 12; ++i) {
-          s.Q(i, i) = r.RequiredNumber("/control/sdre/Q_diagonal/" + std::to_string(i),
-                                       Bounds::NonNegative());
-        }
-      }
-    } else {
-      const Vector12d q = d.sdre.Q.diagonal();
-      r.resolved()[nlohmann::json::json_pointer("/control/sdre/Q_diagonal")] =
-          std::vector<double>(q.data(), q.data() + q.size());
-    }
+    *auto_weights = ReadWeights(r, d.sdre, &s);
     s.feedforward = r.Boolean("/control/sdre/feedforward", d.sdre.feedforward);
     s.coupled_input = r.Boolean("/control/sdre/coupled_input", d.sdre.coupled_input);
+    s.scale_into_limits = r.Boolean("/control/sdre/scale_into_limits", d.sdre.scale_into_limits);
     // By default the controller believes in the true misalignment (the paper's assumption).
     const double true_mm = chaser.thrust_offset_C.norm() * 1e3;
     const Vector3d true_dir =
@@ -220,8 +250,16 @@ SimulationSpec ReadSimulationSpec(StudyReader& r) {
   spec.plant.chaser = ReadChaser(r);
   spec.plant.limits = ReadLimits(r);
   spec.initial = ReadInitial(r);
-  spec.control = ReadControl(r, spec.plant.chaser);
+  bool auto_weights = false;
+  spec.control = ReadControl(r, spec.plant.chaser, &auto_weights);
   spec.settings = ReadSettings(r, spec.plant.orbit);
+  if (auto_weights && !r.HasIssues()) {
+    try {
+      scenario::ApplyAutoWeights(&spec);
+    } catch (const ConfigError& e) {
+      for (const ConfigIssue& issue : e.issues()) r.AddIssue("/control/sdre/weights", issue.message);
+    }
+  }
   // The controller's feedforward predicts over the hold it is applied for.
   spec.control.sdre.hold_period = spec.settings.control_period;
   return spec;

@@ -9,7 +9,7 @@ nlohmann::json NominalSimulationStudy(const std::string& name) {
     "schema_version": 1, "kind": "simulation",
     "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
     "chaser": {"misalignment": {"magnitude_mm": 2, "direction_C": [1, 1, 1]}},
-    "control": {"mode": "sdre", "rate_hz": 10},
+    "control": {"mode": "sdre", "rate_hz": 10, "sdre": {"weights": "paper"}},
     "simulation": {"duration_s": 600, "output_step_s": 1}
   })");
   study["name"] = name;

@@ -14,8 +14,9 @@
 namespace tumbledock::test_support {
 
 /// The paper's nominal docking as a simulation study: spherical debris (1.1 kg·m²) spinning
-/// [10, −10, 20] deg/s, 2 mm misalignment along [1, 1, 1], the SDRE at 10 Hz, 600 s sampled
-/// every 1 s; everything else the study defaults (MODEL.md's).
+/// [10, −10, 20] deg/s, 2 mm misalignment along [1, 1, 1], the SDRE at 10 Hz with the paper's
+/// weights (Q = I12, R̃ = 150, R_F = 100), 600 s sampled every 1 s; everything else the study
+/// defaults (MODEL.md's).
 nlohmann::json NominalSimulationStudy(const std::string& name = "test-nominal");
 
 /// The document read as a study built in memory (schema and semantic checks included).

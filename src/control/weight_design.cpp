@@ -1,0 +1,213 @@
+#include "control/weight_design.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+#include "control/relative_state.h"
+#include "core/error.h"
+
+namespace tumbledock::control {
+namespace {
+
+// Sweeps of the capacity fit: each one can only lower a bandwidth towards its floor, so the
+// iteration settles in a few; the cap only guards against a cycle.
+constexpr int kMaxCapacitySweeps = 50;
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buffer[320];
+  std::snprintf(buffer, sizeof buffer, format, a, b, c);
+  return buffer;
+}
+
+/// The largest ω ≥ 0 with k2·ω² + k1·ω ≤ budget (k1, k2 ≥ 0); +∞ when nothing grows with ω.
+double LargestBandwidthWithin(double k2, double k1, double budget) {
+  if (budget <= 0.0) return 0.0;
+  if (k2 <= 0.0 && k1 <= 0.0) return std::numeric_limits<double>::infinity();
+  if (k2 <= 0.0) return budget / k1;
+  return (-k1 + std::sqrt(k1 * k1 + 4.0 * k2 * budget)) / (2.0 * k2);
+}
+
+/// Bandwidth that shrinks an error from e0 to its tolerance in `time` at decay rate ζ·ω.
+double FloorBandwidth(double error_ratio, double damping, double time) {
+  return std::log(std::max(error_ratio, std::exp(1.0))) / (damping * time);
+}
+
+struct Predicted {
+  double feedback_torque = 0.0;  // I_max·(ω_a²·θ0 + 2ζ·ω_a·|w_CD(0)|) [N·m]
+  double torque = 0.0;           // [N·m]
+  double thrust = 0.0;           // |F| [N]
+};
+
+void CheckInputs(const WeightDesignInputs& in) {
+  std::vector<ConfigIssue> issues;
+  auto require = [&](bool ok, const char* what) {
+    if (!ok) issues.push_back({"", "", std::string("automatic weights: ") + what});
+  };
+  require(in.chaser_mass > 0.0 && std::isfinite(in.chaser_mass), "chaser mass must be > 0");
+  require(in.chaser_inertia_C.minCoeff() > 0.0 && in.chaser_inertia_C.allFinite(),
+          "chaser principal inertia must be > 0");
+  require(in.debris_inertia_D.minCoeff() > 0.0 && in.debris_inertia_D.allFinite(),
+          "debris principal inertia must be > 0");
+  require(in.distance_tolerance > 0.0 && in.attitude_tolerance > 0.0 && in.rate_tolerance > 0.0,
+          "capture tolerances (distance, attitude, rate) must be > 0");
+  require(in.time_limit > 0.0 && std::isfinite(in.time_limit), "time limit must be > 0");
+  require(in.w_DI_D.allFinite() && in.grip_C.allFinite() && in.grip_D.allFinite() &&
+              std::isfinite(in.initial_attitude_error) && std::isfinite(in.initial_rate_error) &&
+              std::isfinite(in.initial_distance) && std::isfinite(in.initial_speed) &&
+              std::isfinite(in.thrust_offset),
+          "spin, grip points, offset and initial errors must be finite");
+  if (!issues.empty()) throw ConfigError(std::move(issues));
+}
+
+}  // namespace
+
+WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule) {
+  CheckInputs(in);
+  const double m = in.chaser_mass;
+  const double zeta = rule.damping;
+  const double I_max = in.chaser_inertia_C.maxCoeff();
+  const double I_min = in.chaser_inertia_C.minCoeff();
+  const double spin = in.w_DI_D.norm();
+  const double theta0 = in.initial_attitude_error;
+  const double rate0 = in.initial_rate_error;
+
+  WeightDesign d;
+  d.damping = zeta;
+  // What the feedforward needs whatever the weights: circling the debris' centre of mass with the
+  // grip points together (attitudes matched), and turning the chaser with the debris.
+  const Vector3d spin_axis = spin > 0.0 ? Vector3d(in.w_DI_D / spin) : Vector3d::Zero();
+  d.holding_thrust = m * spin * spin * spin_axis.cross(in.grip_D - in.grip_C).norm();
+  const Vector3d I_D = in.debris_inertia_D;
+  const Vector3d w_dot_D = -(in.w_DI_D.cross(I_D.cwiseProduct(in.w_DI_D))).cwiseQuotient(I_D);
+  d.tracking_torque = I_max * w_dot_D.norm() + 0.5 * (I_max - I_min) * spin * spin;
+
+  d.attitude_floor =
+      FloorBandwidth(std::max(rate0 / in.rate_tolerance, theta0 / in.attitude_tolerance), zeta,
+                     rule.attitude_time_share * in.time_limit);
+  d.translation_floor = FloorBandwidth(in.initial_distance / in.distance_tolerance, zeta,
+                                       rule.translation_time_share * in.time_limit);
+  double w_t = std::max(rule.translation_per_spin * spin, d.translation_floor);
+  double w_a = std::max({rule.attitude_per_spin * spin, d.attitude_floor,
+                         rule.attitude_over_translation * w_t});
+  const double w_a_start = w_a;
+  const double w_t_start = w_t;
+
+  const double grip_lever = in.grip_C.norm();
+  auto predict = [&]() {
+    Predicted p;
+    p.feedback_torque = I_max * (w_a * w_a * theta0 + 2.0 * zeta * w_a * rate0);
+    // Under kCancelWithThrust the thrust also cancels the grip point's push from the torque.
+    const double coupling = m * grip_lever * p.feedback_torque / I_min;
+    const double feedback_thrust =
+        m * (w_t * w_t * in.initial_distance + 2.0 * zeta * w_t * in.initial_speed);
+    p.thrust = d.holding_thrust + coupling + feedback_thrust;
+    p.torque = p.feedback_torque + d.tracking_torque + in.thrust_offset * p.thrust;
+    return p;
+  };
+
+  const double eta = rule.capacity_share;
+  for (int sweep = 0; sweep < kMaxCapacitySweeps; ++sweep) {
+    bool changed = false;
+    Predicted p = predict();
+    if (in.wheel_torque_max && p.torque > eta * *in.wheel_torque_max) {
+      const double budget =
+          (eta * *in.wheel_torque_max - d.tracking_torque - in.thrust_offset * p.thrust) / I_max;
+      const double fit =
+          std::max(LargestBandwidthWithin(theta0, 2.0 * zeta * rate0, budget), d.attitude_floor);
+      if (fit < w_a) {
+        w_a = fit;
+        d.torque_capacity_binds = changed = true;
+      }
+    }
+    if (w_a < rule.attitude_over_translation * w_t) {
+      const double slower = std::max(w_a / rule.attitude_over_translation, d.translation_floor);
+      if (slower < w_t) {
+        w_t = slower;
+        changed = true;
+      }
+    }
+    p = predict();
+    if (in.thrust_max && p.thrust > eta * *in.thrust_max) {
+      const double coupling = m * grip_lever * p.feedback_torque / I_min;
+      const double budget = (eta * *in.thrust_max - d.holding_thrust - coupling) / m;
+      const double fit = std::max(
+          LargestBandwidthWithin(in.initial_distance, 2.0 * zeta * in.initial_speed, budget),
+          d.translation_floor);
+      if (fit < w_t) {
+        w_t = fit;
+        d.thrust_capacity_binds = changed = true;
+      } else if (w_t <= d.translation_floor && w_a > d.attitude_floor) {
+        // The approach is at its floor: the attitude loop's push on the grip point must give way.
+        const double feedback_thrust =
+            m * (w_t * w_t * in.initial_distance + 2.0 * zeta * w_t * in.initial_speed);
+        const double torque_budget =
+            (eta * *in.thrust_max - d.holding_thrust - feedback_thrust) * I_min /
+            (m * std::max(grip_lever, 1e-300)) / I_max;
+        const double fit_a = std::max(
+            LargestBandwidthWithin(theta0, 2.0 * zeta * rate0, torque_budget), d.attitude_floor);
+        if (fit_a < w_a) {
+          w_a = fit_a;
+          d.thrust_capacity_binds = changed = true;
+        }
+      }
+    }
+    if (!changed) break;
+  }
+
+  const Predicted p = predict();
+  d.attitude_bandwidth = w_a;
+  d.translation_bandwidth = w_t;
+  d.predicted_peak_wheel_torque = p.torque;
+  d.predicted_peak_thrust = p.thrust;
+
+  if (d.torque_capacity_binds) {
+    d.notes.push_back(Format("attitude bandwidth lowered from %.4g to %.4g rad/s to fit the "
+                             "wheel torque", w_a_start, w_a));
+  }
+  if (d.thrust_capacity_binds) {
+    d.notes.push_back(Format("translation bandwidth lowered from %.4g to %.4g rad/s to fit the "
+                             "thrust", w_t_start, w_t));
+  }
+  if (in.thrust_max && d.holding_thrust > *in.thrust_max) {
+    d.notes.push_back(Format("holding the grip point needs %.3g N (m·Ω²·|Ω̂ × (P_D − P_C)|), more "
+                             "than the %.3g N per axis the thrusters give: no weight can make "
+                             "this capture", d.holding_thrust, *in.thrust_max));
+  } else if (in.thrust_max && p.thrust > *in.thrust_max) {
+    d.notes.push_back(Format("the approach asks %.3g N at first, more than the %.3g N per axis: "
+                             "it starts thrust-limited (the command is scaled into the limit)",
+                             p.thrust, *in.thrust_max));
+  }
+  if (in.wheel_torque_max && d.tracking_torque > *in.wheel_torque_max) {
+    d.notes.push_back(Format("turning with the debris needs %.3g N·m, more than the %.3g N·m per "
+                             "wheel: no weight can make this capture",
+                             d.tracking_torque, *in.wheel_torque_max));
+  } else if (in.wheel_torque_max && p.torque > *in.wheel_torque_max) {
+    d.notes.push_back(Format("the acquisition asks %.3g N·m at first, more than the %.3g N·m per "
+                             "wheel: the despin alone takes at least I·|w_CD(0)|/τ_max = %.3g s",
+                             p.torque, *in.wheel_torque_max,
+                             I_max * rate0 / *in.wheel_torque_max));
+  }
+
+  // The LQR weights of the two double integrators (file comment, step 4).
+  const double q_rho = 1.0;
+  const double attitude_tolerance_qv = std::sin(0.5 * in.attitude_tolerance);
+  const double q_q = q_rho * std::pow(in.distance_tolerance / attitude_tolerance_qv, 2);
+  const double velocity_factor = 4.0 * zeta * zeta - 2.0;
+  d.Q.setZero();
+  d.R.setZero();
+  for (int i = 0; i < 3; ++i) {
+    const double I_i = in.chaser_inertia_C(i);
+    d.Q(kStateQ + i, kStateQ + i) = q_q;
+    d.Q(kStateW + i, kStateW + i) = q_q * velocity_factor / (4.0 * w_a * w_a);
+    d.Q(kStateR + i, kStateR + i) = q_rho;
+    d.Q(kStateV + i, kStateV + i) = q_rho * velocity_factor / (w_t * w_t);
+    d.R(kInputTorque + i, kInputTorque + i) = q_q / (4.0 * I_i * I_i * std::pow(w_a, 4));
+    d.R(kInputForce + i, kInputForce + i) = q_rho / (m * m * std::pow(w_t, 4));
+  }
+  return d;
+}
+
+}  // namespace tumbledock::control

@@ -1,0 +1,188 @@
+// The automatic weight rule (control/weight_design.h): the weights it derives realise the
+// bandwidth and damping it chose in the real SDRE loop (poles of A − B·K from the controller's own
+// Riccati solve, checked against the double-integrator design), capacities lower a bandwidth but
+// never below its time-limit floor, and a demand no weight can remove is named.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "control/relative_state.h"
+#include "control/sdre_controller.h"
+#include "control/weight_design.h"
+#include "core/constants.h"
+#include "core/error.h"
+#include "support/nominal_case.h"
+
+namespace tumbledock {
+namespace {
+
+using control::DesignWeights;
+using control::WeightDesign;
+using control::WeightDesignInputs;
+
+// The paper's nominal scenario (MODEL.md) as the rule sees it.
+WeightDesignInputs NominalInputs() {
+  WeightDesignInputs in;
+  in.chaser_mass = 50.0;
+  in.chaser_inertia_C = Vector3d::Constant(2.2);
+  in.debris_inertia_D = Vector3d::Constant(1.1);
+  in.grip_C = Vector3d(1, 1, 0);
+  in.grip_D = Vector3d(1, 0, 1);
+  in.w_DI_D = Vector3d(10, -10, 20) * kDegToRad;
+  in.thrust_offset = 2e-3;
+  in.initial_attitude_error = 0.0;
+  in.initial_rate_error = in.w_DI_D.norm();
+  in.initial_distance = 115.0;
+  in.initial_speed = 2.0;
+  in.distance_tolerance = 0.01;
+  in.attitude_tolerance = 0.5 * kDegToRad;
+  in.rate_tolerance = 0.05 * kDegToRad;
+  in.time_limit = 600.0;
+  return in;
+}
+
+TEST(WeightDesign, NominalScenarioLandsNearThePapersBandwidths) {
+  // The paper's Q = I12, R̃ = 150, R_F = 100 give, for the double integrators of the rule,
+  // ω_a = (4·I²·R̃)^(−1/4) = 0.136 rad/s and ω_t = (m²·R_F)^(−1/4) = 0.0447 rad/s; the rule's
+  // constants were set from them (c_a = 0.3, c_t = 0.1 of Ω = 0.428 rad/s), so it lands within
+  // 10 % — a regression guard of the calibration, not a proof.
+  const WeightDesign d = DesignWeights(NominalInputs());
+  EXPECT_NEAR(d.attitude_bandwidth, 0.136, 0.10 * 0.136);
+  EXPECT_NEAR(d.translation_bandwidth, 0.0447, 0.10 * 0.0447);
+  EXPECT_FALSE(d.torque_capacity_binds);
+  EXPECT_FALSE(d.thrust_capacity_binds);
+  EXPECT_TRUE(d.notes.empty());
+  // Holding the grip point: m·Ω²·|Ω̂ × (P_D − P_C)| = 50·0.1828·0.7071 = 6.46 N (MODEL.md's 6.5 N).
+  EXPECT_NEAR(d.holding_thrust, 6.46, 0.01);
+}
+
+// Poles of the SDRE loop at the capture state of a debris at rest: both channels are then double
+// integrators up to the orbital terms (n ≈ 1e-3 rad/s, against ω_t ≈ 0.03 rad/s), so the 6
+// attitude poles must have |λ| = ω_a and the 6 translation poles |λ| = ω_t, each with damping ζ.
+TEST(WeightDesign, WeightsRealiseTheirBandwidthsInTheSdreLoop) {
+  WeightDesignInputs in = NominalInputs();
+  in.w_DI_D.setZero();
+  in.chaser_inertia_C = Vector3d(2.2, 3.0, 4.5);  // per-axis R̃ must give one ω_a on every axis
+  in.initial_rate_error = 0.2;
+  const WeightDesign d = DesignWeights(in);
+  ASSERT_GT(d.attitude_bandwidth, 2.0 * d.translation_bandwidth);
+
+  dynamics::PlantModel model = test_support::NominalPlantModel();
+  model.chaser.inertia_C = in.chaser_inertia_C.asDiagonal();
+  const dynamics::Plant plant(model);
+  control::SdreSettings settings = control::DefaultSdreSettings(model);
+  settings.Q = d.Q;
+  settings.R = d.R;
+  const control::SdreController controller(model, settings);
+  dynamics::PlantState reference = test_support::NominalInitialState(plant);
+  reference.w_DI_D.setZero();
+  const dynamics::PlantState at_capture = control::PlantStateFromRelative(
+      plant.orbit().StateAt(0.0), Vector12d::Zero(), reference, model.chaser.grip_C,
+      model.debris.grip_D);
+  const control::ControlStep step = controller.Compute(0.0, at_capture);
+  ASSERT_TRUE(step.gain_valid);
+  const control::SdcModel sdc = controller.Factorise(0.0, at_capture);
+  const Matrix12d closed = sdc.A - controller.DesignInputMatrix(sdc) * step.gain;
+  const Eigen::EigenSolver<Matrix12d> eig(closed);
+  std::vector<double> magnitude, damping;
+  for (int i = 0; i < 12; ++i) {
+    const std::complex<double> l = eig.eigenvalues()(i);
+    magnitude.push_back(std::abs(l));
+    damping.push_back(-l.real() / std::abs(l));
+  }
+  std::vector<int> order(12);
+  for (int i = 0; i < 12; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return magnitude[a] < magnitude[b]; });
+  // The attitude poles: 2 % on |λ| and 0.03 on ζ (what is not a double integrator at this state
+  // is the orbital rate's share in the rates, n/ω_a ≈ 1 %). The translation poles: the Coriolis
+  // term of the rotating O frame splits the in-plane pair to ω_t ± n (n = 1.04e-3 rad/s, 3.5 % of
+  // ω_t), so |λ| is held to n·1.1 + 0.5 % of ω_t around the design.
+  const double n = plant.orbit().StateAt(0.0).anomaly_rate;
+  for (int j = 0; j < 6; ++j) {
+    SCOPED_TRACE(j);
+    EXPECT_NEAR(magnitude[order[j]], d.translation_bandwidth,
+                1.1 * n + 0.005 * d.translation_bandwidth);
+    EXPECT_NEAR(damping[order[j]], d.damping, 0.03);
+    EXPECT_NEAR(magnitude[order[6 + j]], d.attitude_bandwidth, 0.02 * d.attitude_bandwidth);
+    EXPECT_NEAR(damping[order[6 + j]], d.damping, 0.03);
+  }
+}
+
+TEST(WeightDesign, TheTimeLimitSetsTheFloorOfASlowDebris) {
+  // A debris at 0.5 deg/s: c·Ω would give a loop too slow to capture in time; the floors bring
+  // the rate error 100× down in a third, and 115 m to 1 cm in two thirds, of the limit.
+  WeightDesignInputs in = NominalInputs();
+  in.w_DI_D = Vector3d(0, 0, 0.5) * kDegToRad;
+  in.initial_rate_error = in.w_DI_D.norm();
+  const WeightDesign d = DesignWeights(in);
+  const double zeta = d.damping;
+  EXPECT_DOUBLE_EQ(d.translation_floor, std::log(115.0 / 0.01) / (zeta * 400.0));
+  EXPECT_DOUBLE_EQ(d.translation_bandwidth, d.translation_floor);
+  EXPECT_DOUBLE_EQ(d.attitude_bandwidth, 3.0 * d.translation_floor);  // attitude before grip
+  EXPECT_GT(d.attitude_bandwidth, d.attitude_floor);
+}
+
+TEST(WeightDesign, AWheelTorqueCapacityLowersTheAttitudeBandwidthToFit) {
+  WeightDesignInputs in = NominalInputs();
+  const WeightDesign free = DesignWeights(in);
+  in.wheel_torque_max = 0.5 * free.predicted_peak_wheel_torque;
+  const WeightDesign d = DesignWeights(in);
+  EXPECT_TRUE(d.torque_capacity_binds);
+  EXPECT_LT(d.attitude_bandwidth, free.attitude_bandwidth);
+  EXPECT_GE(d.attitude_bandwidth, d.attitude_floor);
+  // Fitted: 80 % of the capacity, or the floor when even the floor does not fit.
+  if (d.attitude_bandwidth > d.attitude_floor * (1 + 1e-12)) {
+    EXPECT_NEAR(d.predicted_peak_wheel_torque, 0.8 * *in.wheel_torque_max,
+                1e-9 * *in.wheel_torque_max);
+  }
+  ASSERT_FALSE(d.notes.empty());
+  EXPECT_NE(d.notes.front().find("wheel torque"), std::string::npos);
+}
+
+TEST(WeightDesign, AThrustBelowTheHoldingForceIsNamedAsInfeasible) {
+  WeightDesignInputs in = NominalInputs();
+  in.thrust_max = 3.0;  // holding the grip point needs 6.46 N
+  const WeightDesign d = DesignWeights(in);
+  EXPECT_DOUBLE_EQ(d.translation_bandwidth, d.translation_floor);
+  bool named = false;
+  for (const std::string& note : d.notes) {
+    named = named || (note.find("holding the grip point needs 6.46 N") != std::string::npos &&
+                      note.find("no weight") != std::string::npos);
+  }
+  EXPECT_TRUE(named);
+}
+
+TEST(WeightDesign, ScalingMassesScalesTheWeightsOnly) {
+  // Masses ×10 with every capacity ×10: the same bandwidths; Q equal, R ∝ 1/10² (the gains
+  // K = R⁻¹BᵀP then give 10× the torque and force, the same accelerations).
+  WeightDesignInputs in = NominalInputs();
+  in.wheel_torque_max = 0.2;
+  in.thrust_max = 20.0;
+  const WeightDesign a = DesignWeights(in);
+  in.chaser_mass *= 10;
+  in.chaser_inertia_C *= 10;
+  in.debris_inertia_D *= 10;
+  in.wheel_torque_max = 2.0;
+  in.thrust_max = 200.0;
+  const WeightDesign b = DesignWeights(in);
+  EXPECT_NEAR(b.attitude_bandwidth, a.attitude_bandwidth, 1e-12 * a.attitude_bandwidth);
+  EXPECT_NEAR(b.translation_bandwidth, a.translation_bandwidth, 1e-12 * a.translation_bandwidth);
+  EXPECT_TRUE(b.Q.isApprox(a.Q, 1e-12));
+  EXPECT_TRUE((100.0 * b.R).isApprox(a.R, 1e-12));
+}
+
+TEST(WeightDesign, InputsItCannotDesignForAreConfigErrors) {
+  WeightDesignInputs in = NominalInputs();
+  in.chaser_mass = 0.0;
+  EXPECT_THROW(DesignWeights(in), ConfigError);
+  in = NominalInputs();
+  in.time_limit = 0.0;
+  EXPECT_THROW(DesignWeights(in), ConfigError);
+}
+
+}  // namespace
+}  // namespace tumbledock
