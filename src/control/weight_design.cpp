@@ -36,9 +36,12 @@ double FloorBandwidth(double error_ratio, double damping, double time) {
 }
 
 struct Predicted {
-  double feedback_torque = 0.0;  // I_max·(ω_a²·θ0 + 2ζ·ω_a·|w_CD(0)|) [N·m]
-  double torque = 0.0;           // [N·m]
-  double thrust = 0.0;           // |F| [N]
+  double stiffness_torque = 0.0;  // I_max·ω_a²·θ0: what the attitude error asks [N·m]
+  double despin_torque = 0.0;     // I_max·2ζ·ω_a·|w_CD(0)|: what the rate error asks [N·m]
+  double torque = 0.0;            // the unlimited peak [N·m]
+  double stiffness_thrust = 0.0;  // m·ω_t²·|ρ0| [N]
+  double thrust = 0.0;            // the unlimited peak |F| [N]
+  double coupling = 0.0;          // m·|P_C|·τ'/I_min with τ' within the capacity [N]
 };
 
 void CheckInputs(const WeightDesignInputs& in) {
@@ -82,7 +85,10 @@ WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule)
   d.holding_thrust = m * spin * spin * spin_axis.cross(in.grip_D - in.grip_C).norm();
   const Vector3d I_D = in.debris_inertia_D;
   const Vector3d w_dot_D = -(in.w_DI_D.cross(I_D.cwiseProduct(in.w_DI_D))).cwiseQuotient(I_D);
-  d.tracking_torque = I_max * w_dot_D.norm() + 0.5 * (I_max - I_min) * spin * spin;
+  // With the wheels absorbing it, the chaser's total angular momentum H0 stays what it was: the
+  // gyroscopic torque of turning with the debris is Ω × H0 (zero from rest with empty wheels),
+  // and what is left is I_C·ẇ_DI.
+  d.tracking_torque = I_max * w_dot_D.norm() + spin * in.initial_total_momentum;
 
   d.attitude_floor =
       FloorBandwidth(std::max(rate0 / in.rate_tolerance, theta0 / in.attitude_tolerance), zeta,
@@ -98,28 +104,38 @@ WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule)
   const double grip_lever = in.grip_C.norm();
   auto predict = [&]() {
     Predicted p;
-    p.feedback_torque = I_max * (w_a * w_a * theta0 + 2.0 * zeta * w_a * rate0);
-    // Under kCancelWithThrust the thrust also cancels the grip point's push from the torque.
-    const double coupling = m * grip_lever * p.feedback_torque / I_min;
-    const double feedback_thrust =
-        m * (w_t * w_t * in.initial_distance + 2.0 * zeta * w_t * in.initial_speed);
-    p.thrust = d.holding_thrust + coupling + feedback_thrust;
-    p.torque = p.feedback_torque + d.tracking_torque + in.thrust_offset * p.thrust;
+    p.stiffness_torque = I_max * w_a * w_a * theta0;
+    p.despin_torque = I_max * 2.0 * zeta * w_a * rate0;
+    double feedback_torque = p.stiffness_torque + p.despin_torque;
+    // Under kCancelWithThrust the thrust also cancels the grip point's push from the torque, of
+    // which the limits let through at most the capacity.
+    if (in.wheel_torque_max) feedback_torque = std::min(feedback_torque, *in.wheel_torque_max);
+    p.coupling = m * grip_lever * feedback_torque / I_min;
+    p.stiffness_thrust = m * w_t * w_t * in.initial_distance;
+    p.thrust = d.holding_thrust + p.coupling + p.stiffness_thrust +
+               m * 2.0 * zeta * w_t * in.initial_speed;
+    p.torque = p.stiffness_torque + p.despin_torque + d.tracking_torque +
+               in.thrust_offset * p.thrust;
     return p;
   };
 
+  // Only the stiffness terms are fitted to the capacities: a saturated stiffness overshoots (the
+  // error builds speed at full authority and the linear law brakes too late), while a saturated
+  // rate term is a despin or a braking at full authority, which the scaled command does well.
   const double eta = rule.capacity_share;
   for (int sweep = 0; sweep < kMaxCapacitySweeps; ++sweep) {
     bool changed = false;
     Predicted p = predict();
-    if (in.wheel_torque_max && p.torque > eta * *in.wheel_torque_max) {
+    if (in.wheel_torque_max) {
       const double budget =
-          (eta * *in.wheel_torque_max - d.tracking_torque - in.thrust_offset * p.thrust) / I_max;
-      const double fit =
-          std::max(LargestBandwidthWithin(theta0, 2.0 * zeta * rate0, budget), d.attitude_floor);
-      if (fit < w_a) {
-        w_a = fit;
-        d.torque_capacity_binds = changed = true;
+          eta * *in.wheel_torque_max - d.tracking_torque - in.thrust_offset * p.thrust;
+      if (p.stiffness_torque > budget) {
+        const double fit = std::max(
+            LargestBandwidthWithin(I_max * theta0, 0.0, budget), d.attitude_floor);
+        if (fit < w_a) {
+          w_a = fit;
+          d.torque_capacity_binds = changed = true;
+        }
       }
     }
     if (w_a < rule.attitude_over_translation * w_t) {
@@ -130,26 +146,13 @@ WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule)
       }
     }
     p = predict();
-    if (in.thrust_max && p.thrust > eta * *in.thrust_max) {
-      const double coupling = m * grip_lever * p.feedback_torque / I_min;
-      const double budget = (eta * *in.thrust_max - d.holding_thrust - coupling) / m;
-      const double fit = std::max(
-          LargestBandwidthWithin(in.initial_distance, 2.0 * zeta * in.initial_speed, budget),
-          d.translation_floor);
-      if (fit < w_t) {
-        w_t = fit;
-        d.thrust_capacity_binds = changed = true;
-      } else if (w_t <= d.translation_floor && w_a > d.attitude_floor) {
-        // The approach is at its floor: the attitude loop's push on the grip point must give way.
-        const double feedback_thrust =
-            m * (w_t * w_t * in.initial_distance + 2.0 * zeta * w_t * in.initial_speed);
-        const double torque_budget =
-            (eta * *in.thrust_max - d.holding_thrust - feedback_thrust) * I_min /
-            (m * std::max(grip_lever, 1e-300)) / I_max;
-        const double fit_a = std::max(
-            LargestBandwidthWithin(theta0, 2.0 * zeta * rate0, torque_budget), d.attitude_floor);
-        if (fit_a < w_a) {
-          w_a = fit_a;
+    if (in.thrust_max) {
+      const double budget = eta * *in.thrust_max - d.holding_thrust - p.coupling;
+      if (p.stiffness_thrust > budget) {
+        const double fit = std::max(
+            LargestBandwidthWithin(m * in.initial_distance, 0.0, budget), d.translation_floor);
+        if (fit < w_t) {
+          w_t = fit;
           d.thrust_capacity_binds = changed = true;
         }
       }
@@ -165,11 +168,11 @@ WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule)
 
   if (d.torque_capacity_binds) {
     d.notes.push_back(Format("attitude bandwidth lowered from %.4g to %.4g rad/s to fit the "
-                             "wheel torque", w_a_start, w_a));
+                             "wheel torque (attitude stiffness)", w_a_start, w_a));
   }
   if (d.thrust_capacity_binds) {
     d.notes.push_back(Format("translation bandwidth lowered from %.4g to %.4g rad/s to fit the "
-                             "thrust", w_t_start, w_t));
+                             "thrust (approach stiffness)", w_t_start, w_t));
   }
   if (in.thrust_max && d.holding_thrust > *in.thrust_max) {
     d.notes.push_back(Format("holding the grip point needs %.3g N (m·Ω²·|Ω̂ × (P_D − P_C)|), more "
@@ -185,10 +188,11 @@ WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule)
                              "wheel: no weight can make this capture",
                              d.tracking_torque, *in.wheel_torque_max));
   } else if (in.wheel_torque_max && p.torque > *in.wheel_torque_max) {
+    d.despin_time = I_max * rate0 / (*in.wheel_torque_max - d.tracking_torque);
     d.notes.push_back(Format("the acquisition asks %.3g N·m at first, more than the %.3g N·m per "
-                             "wheel: the despin alone takes at least I·|w_CD(0)|/τ_max = %.3g s",
-                             p.torque, *in.wheel_torque_max,
-                             I_max * rate0 / *in.wheel_torque_max));
+                             "wheel: it starts torque-limited, and the despin alone takes at "
+                             "least I·|w_CD(0)|/(τ_max − τ_track) = %.3g s",
+                             p.torque, *in.wheel_torque_max, d.despin_time));
   }
 
   // The LQR weights of the two double integrators (file comment, step 4).

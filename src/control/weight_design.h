@@ -11,10 +11,11 @@
 ///  2. Bandwidths: ω_t = max(c_t·Ω, ω_t,min), ω_a = max(c_a·Ω, ω_a,min, r·ω_t) with Ω the
 ///     debris' rate and the floors the bandwidths that bring the initial errors to their
 ///     tolerances in a share of the time limit.
-///  3. Capacities: the predicted peaks (feedback at t = 0 plus what the feedforward needs anyway)
-///     are checked against the wheel-torque and thrust capacities; a channel whose peak does not
-///     fit is slowed until it does, never below its floor (there the command saturates at first,
-///     and the controller scales it into the limits, SdreSettings::scale_into_limits).
+///  3. Capacities: the stiffness part of the predicted peaks (I·ω_a²·θ0, m·ω_t²·|ρ0|, with
+///     what the feedforward needs anyway) is fitted to the wheel-torque and thrust capacities; a
+///     channel whose stiffness does not fit is slowed until it does, never below its floor. The
+///     rate part (a despin, a braking) may saturate: the controller scales the command into the
+///     limits (SdreSettings::scale_into_limits) and the rule reports the despin time.
 ///  4. LQR of the double integrator with natural frequency ω and damping ζ: Q_y = q, Q_ẏ =
 ///     q·(4ζ² − 2)/ω², R = q·b²/ω⁴; so R̃_i = Q_q/(4·I_i²·ω_a⁴), Q_ω = Q_q·(4ζ² − 2)/(4·ω_a²),
 ///     R_F = 1/(m²·ω_t⁴), Q_v = (4ζ² − 2)/ω_t².
@@ -41,6 +42,7 @@ struct WeightDesignInputs {
   double initial_rate_error = 0.0;                 ///< |w_CD(0)| [rad/s]
   double initial_distance = 0.0;                   ///< |r_pts(0)| [m]
   double initial_speed = 0.0;                      ///< |v_pts(0)| [m/s]
+  double initial_total_momentum = 0.0;             ///< |I_C·w_CI(0) + h_w(0)| [N·m·s]
   std::optional<double> wheel_torque_max;          ///< per wheel [N·m]
   std::optional<double> thrust_max;                ///< per axis [N]
   double distance_tolerance = 0.01;                ///< [m]
@@ -55,8 +57,11 @@ struct WeightRule {
   double attitude_per_spin = 0.3;        ///< c_a: ω_a / Ω (the paper's weights give 0.32)
   double translation_per_spin = 0.1;     ///< c_t: ω_t / Ω (the paper's weights give 0.10)
   double attitude_over_translation = 3;  ///< r: attitude settles before the grip point does
-  double attitude_time_share = 1.0 / 3;  ///< of the time limit, to bring attitude and rate in
-  double translation_time_share = 2.0 / 3;  ///< of the time limit, to bring the grip point in
+  /// Shares of the time limit in which the floors bring attitude and rate, and the grip point, to
+  /// their tolerances: the capture is designed for half the limit, leaving the rest for the
+  /// saturated acquisition and the dwell.
+  double attitude_time_share = 0.25;
+  double translation_time_share = 0.5;
   double capacity_share = 0.8;           ///< of a capacity the predicted peak may use
 };
 
@@ -70,9 +75,10 @@ struct WeightDesign {
   double attitude_floor = 0.0;           ///< ω_a,min from the time limit [rad/s]
   double translation_floor = 0.0;        ///< ω_t,min from the time limit [rad/s]
   double holding_thrust = 0.0;           ///< m·Ω²·|Ω̂ × (P_D − P_C)|: holding the grip point [N]
-  double tracking_torque = 0.0;          ///< torque to turn with the debris [N·m]
-  double predicted_peak_wheel_torque = 0.0;  ///< [N·m]
-  double predicted_peak_thrust = 0.0;        ///< |F| [N]
+  double tracking_torque = 0.0;          ///< I_C·|ẇ_DI| + Ω·|H0|: turning with the debris [N·m]
+  double predicted_peak_wheel_torque = 0.0;  ///< unlimited, at t = 0 [N·m]
+  double predicted_peak_thrust = 0.0;        ///< unlimited, at t = 0, |F| [N]
+  double despin_time = 0.0;              ///< at full torque, when the acquisition saturates [s]
   bool torque_capacity_binds = false;    ///< ω_a was lowered to fit the wheel torque
   bool thrust_capacity_binds = false;    ///< ω_t (or ω_a) was lowered to fit the thrust
   /// Readable findings: a capacity that binds or that even the floor bandwidths exceed, and a

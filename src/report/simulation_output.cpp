@@ -7,6 +7,7 @@
 #include "analysis/json_values.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
+#include "report/controller_weights_output.h"
 #include "report/gnuplot.h"
 
 namespace tumbledock::report {
@@ -130,6 +131,7 @@ Written WriteOutputs(const OutputTarget& target, const study::SimulationJob& job
       dir, target.title, job.simulation.plant.limits.wheel_momentum, &out.warning);
   for (const std::string& f : figures) files[fs::path(f).stem().string()] = f;
   out.result = SimulationResultJson(outcome.metrics, job.simulation.plant.limits, files);
+  out.result["controller_weights"] = ControllerWeightsJson(job.simulation.control);
   if (extra.is_object()) out.result.update(extra);
   WriteReport(target, out.result);
   return out;

@@ -25,6 +25,7 @@ control::WeightDesignInputs WeightDesignInputsOf(const SimulationSpec& spec) {
   in.initial_rate_error = k.w_CD_C.norm();
   in.initial_distance = k.r_pts_O.norm();
   in.initial_speed = k.v_pts_O.norm();
+  in.initial_total_momentum = (model.chaser.inertia_C * initial.w_CI_C + initial.h_w_C).norm();
   in.wheel_torque_max = model.limits.wheel_torque;
   in.thrust_max = model.limits.thrust_per_axis;
   in.distance_tolerance = spec.settings.capture.distance;

@@ -114,33 +114,42 @@ TEST(WeightDesign, WeightsRealiseTheirBandwidthsInTheSdreLoop) {
 
 TEST(WeightDesign, TheTimeLimitSetsTheFloorOfASlowDebris) {
   // A debris at 0.5 deg/s: c·Ω would give a loop too slow to capture in time; the floors bring
-  // the rate error 100× down in a third, and 115 m to 1 cm in two thirds, of the limit.
+  // the rate error to its tolerance in a quarter, and 115 m to 1 cm in half, of the limit.
   WeightDesignInputs in = NominalInputs();
   in.w_DI_D = Vector3d(0, 0, 0.5) * kDegToRad;
   in.initial_rate_error = in.w_DI_D.norm();
   const WeightDesign d = DesignWeights(in);
   const double zeta = d.damping;
-  EXPECT_DOUBLE_EQ(d.translation_floor, std::log(115.0 / 0.01) / (zeta * 400.0));
+  EXPECT_DOUBLE_EQ(d.translation_floor, std::log(115.0 / 0.01) / (zeta * 300.0));
+  EXPECT_DOUBLE_EQ(d.attitude_floor, std::log(10.0) / (zeta * 150.0));
   EXPECT_DOUBLE_EQ(d.translation_bandwidth, d.translation_floor);
   EXPECT_DOUBLE_EQ(d.attitude_bandwidth, 3.0 * d.translation_floor);  // attitude before grip
-  EXPECT_GT(d.attitude_bandwidth, d.attitude_floor);
 }
 
-TEST(WeightDesign, AWheelTorqueCapacityLowersTheAttitudeBandwidthToFit) {
+TEST(WeightDesign, AWheelTorqueCapacityLowersTheAttitudeStiffnessToFit) {
+  // A chaser starting 60° off: its stiffness torque I·ω_a²·θ0 is fitted to 80 % of the capacity
+  // left by the tracking torque and the misalignment compensation; the despin part may saturate.
   WeightDesignInputs in = NominalInputs();
+  in.initial_attitude_error = 60.0 * kDegToRad;
   const WeightDesign free = DesignWeights(in);
-  in.wheel_torque_max = 0.5 * free.predicted_peak_wheel_torque;
+  in.wheel_torque_max = 0.08;  // 0.05 N·m of it go to compensating 2 mm × 25 N of thrust
   const WeightDesign d = DesignWeights(in);
   EXPECT_TRUE(d.torque_capacity_binds);
   EXPECT_LT(d.attitude_bandwidth, free.attitude_bandwidth);
   EXPECT_GE(d.attitude_bandwidth, d.attitude_floor);
-  // Fitted: 80 % of the capacity, or the floor when even the floor does not fit.
-  if (d.attitude_bandwidth > d.attitude_floor * (1 + 1e-12)) {
-    EXPECT_NEAR(d.predicted_peak_wheel_torque, 0.8 * *in.wheel_torque_max,
-                1e-9 * *in.wheel_torque_max);
-  }
-  ASSERT_FALSE(d.notes.empty());
-  EXPECT_NE(d.notes.front().find("wheel torque"), std::string::npos);
+  ASSERT_GT(d.attitude_bandwidth, d.attitude_floor * (1 + 1e-12)) << "fitted, not floored";
+  const double stiffness = 2.2 * d.attitude_bandwidth * d.attitude_bandwidth * in.initial_attitude_error;
+  const double misalignment = in.thrust_offset * d.predicted_peak_thrust;
+  // Fitted at the thrust of the faster loop, then the grip loop slows with it (ω_t ≤ ω_a/3) and
+  // the compensation shrinks: the sweeps only lower a bandwidth, so the fit is within the share
+  // and, here, within 10 % of it (not slowed needlessly).
+  EXPECT_LE(stiffness + d.tracking_torque + misalignment, 0.8 * 0.08 * (1 + 1e-12));
+  EXPECT_GT(stiffness + d.tracking_torque + misalignment, 0.9 * 0.8 * 0.08);
+  // The despin at full torque is named with its least duration, I·|w_CD(0)|/(τ_max − τ_track).
+  EXPECT_NEAR(d.despin_time, 2.2 * in.initial_rate_error / (0.08 - d.tracking_torque), 1e-9);
+  bool named = false;
+  for (const std::string& note : d.notes) named = named || note.find("despin") != std::string::npos;
+  EXPECT_TRUE(named);
 }
 
 TEST(WeightDesign, AThrustBelowTheHoldingForceIsNamedAsInfeasible) {
