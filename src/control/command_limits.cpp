@@ -67,11 +67,17 @@ LimitedInput ScaleIntoLimits(const CommandParts& parts, const Matrix3d& R_OC,
       Realise(Vector3d::Zero(), parts.F_feedback_O, R_OC, thrust_offset_C);
 
   out.feedforward_scale = LargestScale(Realised{}, feedforward, limits);
-  Realised held = Add(Realised{}, out.feedforward_scale, feedforward);
   if (out.feedforward_scale < 1.0) {
-    out.attitude_scale = 0.0;
-    out.translation_scale = 0.0;
+    // The feedforward alone exceeds a limit: the grip point cannot be held and the capture is out
+    // of reach. What is left to do is to stay near, which the feedforward (mostly a force that
+    // turns with the debris) does not do: the feedback goes first, then the feedforward that fits.
+    out.attitude_scale = LargestScale(Realised{}, attitude, limits);
+    Realised held = Add(Realised{}, out.attitude_scale, attitude);
+    out.translation_scale = LargestScale(held, translation, limits);
+    held = Add(held, out.translation_scale, translation);
+    out.feedforward_scale = LargestScale(held, feedforward, limits);
   } else {
+    Realised held = feedforward;
     out.attitude_scale = LargestScale(held, attitude, limits);
     held = Add(held, out.attitude_scale, attitude);
     out.translation_scale = LargestScale(held, translation, limits);

@@ -8,11 +8,14 @@
 /// the grip point) and the translation feedback (F_fb). Realised in C as F_C = R_COᵀ·F_O and
 /// τ_w = τ' + d̂_C × F_C, each part is affine in its scale, so the largest scale that keeps
 /// every component within its limit has a closed form. In priority order:
-///   1. the feedforward, scaled (direction kept) only when it alone exceeds a limit — then
-///      nothing is left for feedback and the capture is physically out of reach;
+///   1. the feedforward (what turning with the debris and holding the grip point need anyway);
 ///   2. the attitude feedback, with what the feedforward leaves: the grip point is on the chaser,
 ///      so an attitude error is also a position error, and the attitude must come first;
 ///   3. the translation feedback, with what is left.
+/// When the feedforward alone exceeds a limit the grip point cannot be held and the capture is
+/// physically out of reach (the weight rule names it); the feedback then goes first (attitude,
+/// translation) and the feedforward gets what is left, because only the feedback keeps the chaser
+/// near the debris — a scaled feedforward, a force turning with the debris, does not.
 /// Scaling keeps each part's direction (per-axis clipping would turn the command). The SDRE has no
 /// integrator, so there is no integral state to wind up; the state-dependent gain is recomputed
 /// from the measured state at every step, and an approach held back by a limit simply goes on

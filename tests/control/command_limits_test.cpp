@@ -101,17 +101,18 @@ TEST(CommandLimits, ScalesAreTheLargestThatFitInPriorityOrder) {
   EXPECT_GT(translation_cut, 50);
 }
 
-TEST(CommandLimits, AFeedforwardBeyondTheLimitsIsScaledAsAWholeAndTheFeedbackDropped) {
+TEST(CommandLimits, AFeedforwardBeyondTheLimitsGoesLastWithItsDirectionKept) {
+  // Holding the grip point would need 12 N on one axis, more than the 5 N per axis: the capture
+  // is out of reach, and the feedback, which keeps the chaser near, goes first.
   CommandParts p;
-  p.u_ff << 0.0, 0.0, 0.0, 12.0, -3.0, 4.0;  // 12 N on one axis: more than the 5 N per axis
+  p.u_ff << 0.0, 0.0, 0.0, 12.0, -3.0, 4.0;
   p.tau_feedback_C = Vector3d(0.05, 0, 0);
   p.F_feedback_O = Vector3d(1, 1, 1);
   const LimitedInput out = ScaleIntoLimits(p, Matrix3d::Identity(), Vector3d::Zero(), Limits());
-  EXPECT_NEAR(out.feedforward_scale, 5.0 / 12.0, 1e-15);
-  EXPECT_EQ(out.attitude_scale, 0.0);
-  EXPECT_EQ(out.translation_scale, 0.0);
-  // The holding force keeps its direction.
-  EXPECT_NEAR(out.u.segment<3>(3).normalized().dot(Vector3d(12, -3, 4).normalized()), 1.0, 1e-15);
+  EXPECT_EQ(out.attitude_scale, 1.0);
+  EXPECT_EQ(out.translation_scale, 1.0);
+  EXPECT_NEAR(out.feedforward_scale, (5.0 - 1.0) / 12.0, 1e-15);  // x: 1 N of feedback, 4 left
+  EXPECT_TRUE(out.u.isApprox(Compose(p, out.feedforward_scale, 1, 1), 1e-15));
 }
 
 }  // namespace

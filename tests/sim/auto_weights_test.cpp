@@ -22,6 +22,7 @@ json Scenario() {
   s["control"]["sdre"] = {{"weights", "auto"}};
   s["actuators"] = {{"wheel_torque_max_Nm", 0.2}, {"thrust_max_N", 20.0}};
   s["simulation"]["duration_s"] = 150;
+  s["simulation"]["stop_at_capture"] = false;  // compare the hold after capture too
   s["chaser"]["mass_kg"] = 50;
   s["chaser"]["inertia_kg_m2"] = {2.2, 2.2, 2.2};
   return s;
