@@ -19,12 +19,12 @@ std::vector<FeasibilityPart> FeasibilityParts(const Study& s) {
   const feasibility::FeasibilityParts& p = s.feasibility.parts;
   return {
       {"nominal", "simulation",
-       "The nominal docking of the debris as described, actuator limits lifted: the demands of "
-       "the nominal case.",
+       "The nominal docking of the debris as described, limits lifted (see below): the demands "
+       "of the nominal case.",
        true, true, {}},
       {"montecarlo", "montecarlo",
-       "Monte Carlo over the uncertainty (the campaign section), actuator limits lifted: the "
-       "spread of the demands and the cases that set them.",
+       "Monte Carlo over the uncertainty (the campaign section), limits lifted: the spread of "
+       "the demands and the cases that set them.",
        p.montecarlo, true, {"campaign"}},
       {"worstcase", "worstcase",
        "NLopt worst-case search over the search section's uncertain set, limits lifted, started "
@@ -78,10 +78,26 @@ json PartStudyJson(const Study& s, const std::string& part, const std::string& k
       uncertain.erase(it.key());
     }
   }
+  const scenario::ControlSpec& control = s.simulation.control;
+  if (control.auto_weights) {
+    // The weights were designed for the study's scenario, limits included: every part runs with
+    // them, not with weights re-derived for its own (lifted) limits.
+    json& sdre = doc["control"]["sdre"];
+    sdre.erase("weights");
+    const Vector12d q = control.sdre.Q.diagonal();
+    const Vector6d r = control.sdre.R.diagonal();
+    sdre["Q_diagonal"] = std::vector<double>(q.data(), q.data() + q.size());
+    sdre["R_diagonal"] = std::vector<double>(r.data(), r.data() + r.size());
+  }
   if (lift_limits) {
     doc["actuators"]["wheel_momentum_max_Nms"] = nullptr;
-    doc["actuators"]["wheel_torque_max_Nm"] = nullptr;
-    doc["actuators"]["thrust_max_N"] = nullptr;
+    // A controller that scales its command into the wheel-torque and thrust limits is designed
+    // with them: lifting them would measure another loop. Only a clipped command (the actuators
+    // clip, the controller does not know) equals the lifted run until it first touches a limit.
+    if (!control.sdre.scale_into_limits || control.mode != scenario::ControlMode::kSdre) {
+      doc["actuators"]["wheel_torque_max_Nm"] = nullptr;
+      doc["actuators"]["thrust_max_N"] = nullptr;
+    }
   }
   return doc;
 }

@@ -130,11 +130,12 @@ InitialConditions ReadInitial(StudyReader& r) {
   return ic;
 }
 
-/// Q and R: explicit values (any of R_wheel, R_thrust, Q_diagonal; the others the paper's), or
+/// Q and R: explicit values (any of R_wheel, R_thrust, R_diagonal, Q_diagonal; the others the
+/// paper's), or
 /// by "weights". Returns true when the automatic rule is to set them (once the whole spec is read).
 bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSettings* s) {
   const bool explicit_values = r.Has("/control/sdre/R_wheel") || r.Has("/control/sdre/R_thrust") ||
-                               r.Has("/control/sdre/Q_diagonal");
+                               r.Has("/control/sdre/Q_diagonal") || r.Has("/control/sdre/R_diagonal");
   if (explicit_values && r.Has("/control/sdre/weights")) {
     r.AddIssue("/control/sdre/weights", "give either \"weights\" or explicit R_wheel, R_thrust, "
                                         "Q_diagonal, not both");
@@ -144,11 +145,28 @@ bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSe
           WeightSource::kAuto) {
     return true;
   }
-  // R = diag(R̃·I3, R_F·I3) (control/sdre_weights.h).
-  const double r_wheel = r.Number("/control/sdre/R_wheel", d.R(0, 0), Bounds::Positive());
-  const double r_thrust = r.Number("/control/sdre/R_thrust", d.R(3, 3), Bounds::Positive());
   s->R.setZero();
-  s->R.diagonal() << r_wheel, r_wheel, r_wheel, r_thrust, r_thrust, r_thrust;
+  if (r.Has("/control/sdre/R_diagonal")) {
+    // Per-axis R (as the automatic rule writes it for a feasibility study's parts).
+    if (r.Has("/control/sdre/R_wheel") || r.Has("/control/sdre/R_thrust")) {
+      r.AddIssue("/control/sdre/R_diagonal", "give either R_diagonal or R_wheel and R_thrust");
+    }
+    const nlohmann::json& rd =
+        r.document().at(nlohmann::json::json_pointer("/control/sdre/R_diagonal"));
+    if (!rd.is_array() || rd.size() != 6) {
+      r.AddIssue("/control/sdre/R_diagonal", "expected 6 positive numbers");
+    } else {
+      for (int i = 0; i < 6; ++i) {
+        s->R(i, i) = r.RequiredNumber("/control/sdre/R_diagonal/" + std::to_string(i),
+                                      Bounds::Positive());
+      }
+    }
+  } else {
+    // R = diag(R̃·I3, R_F·I3) (control/sdre_weights.h).
+    const double r_wheel = r.Number("/control/sdre/R_wheel", d.R(0, 0), Bounds::Positive());
+    const double r_thrust = r.Number("/control/sdre/R_thrust", d.R(3, 3), Bounds::Positive());
+    s->R.diagonal() << r_wheel, r_wheel, r_wheel, r_thrust, r_thrust, r_thrust;
+  }
   s->Q = d.Q;
   if (r.Has("/control/sdre/Q_diagonal")) {
     const nlohmann::json& q = r.document().at(nlohmann::json::json_pointer("/control/sdre/Q_diagonal"));

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "core/constants.h"
 #include "math/rotation.h"
 
@@ -27,11 +29,31 @@ TEST(Study, DefaultsAreModelMdTableOne) {
   EXPECT_EQ(spec.initial.r_CD_O, Vector3d(50, 27, 100));
   EXPECT_EQ(spec.initial.v_CD_O, Vector3d(0, -2, 0));
   EXPECT_DOUBLE_EQ(spec.settings.control_period, 0.1);
-  EXPECT_DOUBLE_EQ(spec.control.sdre.R(0, 0), 150.0);
+  // No weights given: the automatic rule's (docs/sdre.md §11), recorded with the spec.
+  ASSERT_TRUE(spec.control.auto_weights.has_value());
+  EXPECT_EQ(spec.control.sdre.R, spec.control.auto_weights->R);
+  EXPECT_EQ(s.resolved.at("/control/sdre/weights"_json_pointer), "auto");
   // The resolved study names every default it used.
   EXPECT_EQ(s.resolved.at("/orbit/eccentricity"_json_pointer), 0.03);
   EXPECT_EQ(s.resolved.at("/simulation/capture/distance_m"_json_pointer), 0.01);
   EXPECT_EQ(s.resolved.at("/name"_json_pointer), "minimal");
+}
+
+TEST(Study, ExplicitWeightsTakeThePapersForTheRest) {
+  auto load = [](const char* sdre) {
+    return LoadStudyFromJson(json::parse(std::string(R"({"schema_version": 1, "kind": "simulation",
+                                         "control": {"sdre": )") + sdre + "}}"), "w.json")
+        .simulation.control;
+  };
+  const scenario::ControlSpec paper = load(R"({"weights": "paper"})");
+  EXPECT_FALSE(paper.auto_weights.has_value());
+  EXPECT_EQ(paper.sdre.Q, Matrix12d::Identity());
+  EXPECT_EQ(paper.sdre.R.diagonal(), (Vector6d() << 150, 150, 150, 100, 100, 100).finished());
+  const scenario::ControlSpec given = load(R"({"R_wheel": 120})");
+  EXPECT_FALSE(given.auto_weights.has_value());
+  EXPECT_EQ(given.sdre.Q, Matrix12d::Identity());
+  EXPECT_EQ(given.sdre.R.diagonal(), (Vector6d() << 120, 120, 120, 100, 100, 100).finished());
+  EXPECT_TRUE(given.sdre.scale_into_limits);
 }
 
 TEST(Study, CylinderRatioBuildsTheInertia) {
