@@ -223,6 +223,7 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
       step.command = CommandFromInput(k_mid, step.u);
     }
   }
+  step.demanded_command = step.command;
   return step;
 }
 

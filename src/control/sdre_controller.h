@@ -92,6 +92,11 @@ struct ControlStep {
   bool P_change_valid = false;
   bool care_warm_start_rejected = false;  ///< a warm start was tried and did not converge
   bool input_non_finite = false;      ///< x or u_ff was not finite: the command is zero
+  /// The SDRE command before the controller scaled it into the actuator limits it knows
+  /// (τ_w_C, F_C); equal to `command` when no limit binds.
+  dynamics::ActuatorCommand demanded_command;
+  bool wheel_torque_limited = false;  ///< the controller scaled τ_w_C into its per-wheel limit
+  bool thrust_limited = false;        ///< the controller scaled F_C into its per-axis limit
 };
 
 class SdreController {
