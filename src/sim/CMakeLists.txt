@@ -1,3 +1,3 @@
 tumbledock_add_library(sim
-  SOURCES simulation.cpp
+  SOURCES simulation.cpp run_diagnosis.cpp
   DEPS tumbledock::control tumbledock::dynamics)

@@ -56,6 +56,7 @@ struct Approach {
   double delta_v = 0.0;                                    // [m/s]
   double peak_wheel_torque = 0.0;                          // [N·m]
   double peak_thrust = 0.0;                                // [N]
+  LimitActivity limits;                                    // the diagnosis' step counters
 };
 
 void Renormalise(PlantVector* x) {
@@ -108,6 +109,8 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
   Approach running;
   std::optional<Approach> at_dwell_start;
   double dwell_peak = 0.0;  // max |h_w| over samples with t > t_{within_since}
+  // The errors' recent maxima for the diagnosis' trend (fixed memory, every control instant).
+  TailMaxima error_maxima;
 
   // The envelope's measure of h_w (the quantity a threshold or early stop is compared with).
   const bool box = limits.envelope == dynamics::WheelEnvelope::kBox;
@@ -167,6 +170,7 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
     // Events at t_k: divergence, capture, time limit.
     const TrajectorySample sample = SampleAt(plant, t, state, applied);
     const Errors e = ErrorsOf(sample);
+    error_maxima.Add({e.distance, e.speed, e.attitude, e.rate});
     if (!x.allFinite() || e.distance > settings.divergence_distance) {
       m.status = RunStatus::kDiverged;
       m.message = !x.allFinite() ? "state became non-finite at t = " + std::to_string(t) + " s"
@@ -225,8 +229,10 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
     running.peak_wheel_torque =
         std::max(running.peak_wheel_torque, applied.tau_w_C.cwiseAbs().maxCoeff());
     ++m.control_steps;
+    if (law) running.limits.ObserveStep(previous, applied);
 
     auto f = [&](double tau, const PlantVector& y) { return plant.Derivative(tau, y, applied); };
+    bool on_envelope = false;  // during this step, at some RK4 step end
     for (int s = 0; s < settings.integration_substeps; ++s) {
       const double ts = t + s * h;
       x = math::Rk4Step(f, ts, x, h);
@@ -238,6 +244,8 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
           running.saturation_time = ts + h;
         }
         x.segment<3>(14) = h_w;
+        if (!on_envelope) ++running.limits.wheel_momentum_steps;
+        on_envelope = true;
       }
       update_momentum(h_w, ts + h);
       if (stop_pending && !deferred()) break;
@@ -280,6 +288,16 @@ RunMetrics Simulate(const dynamics::Plant& plant, const PlantState& initial,
       m.message = "capture tolerances not held by the time limit";
     }
   }
+  RunEnd end = RunEnd::kTimeLimit;
+  if (m.captured) end = RunEnd::kCaptured;
+  else if (m.status == RunStatus::kDiverged) end = RunEnd::kDiverged;
+  else if (m.status == RunStatus::kRiccatiFailure) end = RunEnd::kRiccatiFailure;
+  else if (m.status == RunStatus::kStoppedAboveWheelMomentum) end = RunEnd::kStoppedAboveWheelMomentum;
+  else if (!law) end = RunEnd::kUncontrolled;
+  const CaptureTolerances& tol = settings.capture;
+  m.diagnosis = Diagnose(end, m.end_time, reported.limits, error_maxima,
+                         {m.final_distance, m.final_speed, m.final_attitude_error, m.final_rate_error},
+                         {tol.distance, tol.speed, tol.attitude, tol.rate}, limits);
   return m;
 }
 

@@ -36,6 +36,7 @@
 #include "control/sdre_controller.h"
 #include "core/constants.h"
 #include "dynamics/plant.h"
+#include "sim/run_diagnosis.h"
 
 namespace tumbledock::sim {
 
@@ -130,6 +131,9 @@ struct RunMetrics {
   /// cold: costs time, not accuracy (docs/sdre.md, "Warm start").
   int riccati_warm_start_rejections = 0;
   double max_riccati_residual = 0.0;
+  /// Why the run did not capture (reason kNone when it did): limit activity over the approach,
+  /// the errors' final values and trends, the demanded peaks (sim/run_diagnosis.h).
+  NonCaptureDiagnosis diagnosis;
 };
 
 /// Runs one simulation from `initial` (t = 0). `law` may be empty (no control). The run owns
