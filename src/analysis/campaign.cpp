@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/diagnosis_json.h"
 #include "analysis/json_values.h"
 #include "engine/batch.h"
 #include "core/atomic_file.h"
@@ -55,6 +56,7 @@ json MetricsJson(const CaseOutcome& o) {
       {"riccati_fallbacks", m.riccati_fallbacks},
       {"max_riccati_residual", NumberOrNull(m.max_riccati_residual)},
       {"control_steps", m.control_steps},
+      {"diagnosis", CompactDiagnosisJson(m.diagnosis)},
   };
 }
 
@@ -147,6 +149,7 @@ CaseRecord MakeRecord(const CaseParameters& p, const CaseOutcome& o) {
   r.has_metrics = std::isfinite(o.metrics.peak_wheel_momentum);
   r.peak_wheel_momentum = o.metrics.peak_wheel_momentum;
   r.wheel_momentum_limit = o.wheel_momentum_limit;
+  r.diagnosis_reason = sim::ToString(o.metrics.diagnosis.reason);
   r.parameters = p.values;
   const json j{{"index", p.index}, {"status", r.status},     {"message", r.message},
                {"parameters", ParametersJson(p)}, {"metrics", MetricsJson(o)}};
@@ -190,6 +193,7 @@ std::optional<CaseRecord> ParseRecord(const std::string& line) {
   if (m.is_object()) {
     r.captured = m.value("captured", false);
     r.saturated = m.value("saturated", false);
+    r.diagnosis_reason = DiagnosisReasonOf(m);
     if (m.contains("peak_wheel_momentum") && m["peak_wheel_momentum"].is_number()) {
       r.has_metrics = true;
       r.peak_wheel_momentum = m["peak_wheel_momentum"].get<double>();

@@ -51,6 +51,9 @@ struct CaseRecord {
   bool captured = false;
   bool saturated = false;
   bool has_metrics = false;                 ///< false for status "error"
+  /// metrics.diagnosis.reason (sim::NonCaptureReason name; "none" when captured); "" for an
+  /// error record or a journal line written before the diagnosis existed.
+  std::string diagnosis_reason;
   double peak_wheel_momentum = 0.0;         ///< [N·m·s]
   std::optional<double> wheel_momentum_limit;  ///< [N·m·s]
   std::vector<NamedValue> parameters;
@@ -59,7 +62,8 @@ struct CaseRecord {
   bool Feasible() const { return captured && !saturated; }
 };
 
-/// The record of a case: index, parameters, status, message and MODEL.md's metrics.
+/// The record of a case: index, parameters, status, message and MODEL.md's metrics, with the
+/// run's compact diagnosis under metrics.diagnosis (analysis/diagnosis_json.h).
 CaseRecord MakeRecord(const CaseParameters& parameters, const CaseOutcome& outcome);
 /// The record of a case whose function threw.
 CaseRecord MakeErrorRecord(const CaseParameters& parameters, const std::string& message);

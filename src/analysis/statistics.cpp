@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 
+#include "analysis/diagnosis_json.h"
 #include "analysis/json_values.h"
 
 namespace tumbledock::analysis {
@@ -72,7 +73,16 @@ json Summarise(const std::vector<CaseRecord>& records, long planned) {
   long saturated = 0;
   std::vector<double> peaks;
   const CaseRecord* worst = nullptr;
+  // Why the cases that did not capture did not (sim/run_diagnosis.h reasons).
+  std::map<std::string, long> reasons;
+  long not_captured = 0;
   for (const CaseRecord& r : records) {
+    if (!r.captured) {
+      ++not_captured;
+      ++reasons[r.status == "error"            ? std::string("error")
+                : r.diagnosis_reason.empty()   ? std::string("unknown")
+                                               : r.diagnosis_reason];
+    }
     counts[r.status] = counts.value(r.status, 0L) + 1;
     if (r.Feasible()) ++feasible;
     if (r.captured) ++captured;
@@ -142,6 +152,9 @@ json Summarise(const std::vector<CaseRecord>& records, long planned) {
        {{"quantiles", quantiles}, {"mean", mean}, {"cases", static_cast<long>(peaks.size())},
         {"unit", "N·m·s"}}},
       {"worst_case", worst_json},
+      {"not_captured", not_captured},
+      {"reason_counts", ReasonCountsJson(reasons)},
+      {"reason_text", ReasonShareText(reasons)},
       {"correlation_with_peak_wheel_momentum", correlation},
   };
 }

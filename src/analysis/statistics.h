@@ -11,6 +11,9 @@
 ///    missed capture, then the lowest index);
 ///  - per varied parameter component, Pearson's correlation of the peak momentum with it
 ///    (null when either has zero variance).
+///  - the cases that did not capture counted by their diagnosis reason (reason_counts, with the
+///    fraction of the non-capturing cases; "error" for a case that threw, "unknown" for a
+///    record without a diagnosis) and the sentence reason_text (analysis/diagnosis_json.h).
 #include <nlohmann/json.hpp>
 #include <vector>
 

@@ -5,3 +5,5 @@ tumbledock_add_test(analysis_campaign_engine_test SOURCES campaign_engine_test.c
 tumbledock_add_test(analysis_campaign_cli_test SOURCES campaign_cli_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_campaign_cli_test tumbledock)
+tumbledock_add_test(analysis_campaign_diagnosis_test SOURCES campaign_diagnosis_test.cpp
+  DEPS tumbledock::analysis tumbledock::test_support)
