@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analysis/diagnosis_json.h"
 #include "analysis/json_values.h"
 
 namespace tumbledock::feasibility {
@@ -46,6 +47,7 @@ json EvidenceRecord::ToJson() const {
               {"captured", captured},
               {"capture_time_s", analysis::ValueOrNull(capture_time)},
               {"not_captured_reason", not_captured_reason},
+              {"diagnosis_reason", diagnosis_reason},
               {"peak_wheel_momentum_Nms", analysis::ValueOrNull(peak_wheel_momentum)},
               {"peak_wheel_torque_Nm", analysis::ValueOrNull(peak_wheel_torque)},
               {"peak_thrust_N", analysis::ValueOrNull(peak_thrust)},
@@ -79,6 +81,7 @@ EvidenceRecord FromRunMetrics(const sim::RunMetrics& m, const std::string& sourc
   r.peak_thrust = finite(m.peak_thrust);
   r.delta_v = finite(m.delta_v);
   r.riccati_failures = m.riccati_failures;
+  if (!r.captured) r.diagnosis_reason = sim::ToString(m.diagnosis.reason);
   Finish(&r, false);
   return r;
 }
@@ -93,6 +96,7 @@ EvidenceRecord FromCampaignRecord(const json& record, const std::string& source,
   const json metrics = record.value("metrics", json::object());
   FillFromMetrics(metrics, box_envelope, &r);
   r.riccati_failures = metrics.value("riccati_failures", 0L);
+  if (!r.captured) r.diagnosis_reason = analysis::DiagnosisReasonOf(metrics);
   Finish(&r, false);
   return r;
 }
@@ -108,6 +112,9 @@ EvidenceRecord FromSearchEvaluation(const json& e, const std::string& source) {
   if (r.captured) r.capture_time = NumberAt(e, "capture_time");
   r.peak_wheel_momentum = NumberAt(e, "peak_demanded_wheel_momentum");
   r.peak_wheel_torque = NumberAt(e, "peak_wheel_torque");
+  if (!r.captured && e.contains("diagnosis_reason") && e["diagnosis_reason"].is_string()) {
+    r.diagnosis_reason = e["diagnosis_reason"].get<std::string>();
+  }
   Finish(&r, e.value("runaway", false));
   // The optimiser marks a non-finite objective as failed even when the status does not say so.
   r.numerical_failure = r.numerical_failure || e.value("failed", false);

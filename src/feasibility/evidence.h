@@ -32,6 +32,10 @@ struct EvidenceRecord {
   bool captured = false;
   std::optional<double> capture_time;         ///< [s], when captured
   std::string not_captured_reason;            ///< "" when captured
+  /// The run's diagnosis reason (sim/run_diagnosis.h name: thrust_limit, time_limit_converging,
+  /// ...) when it did not capture; "" when captured or when the source carries none (a search
+  /// evaluation without it, an old journal).
+  std::string diagnosis_reason;
   std::optional<double> peak_wheel_momentum;  ///< envelope measure, envelope lifted [N·m·s]
   std::optional<double> peak_wheel_torque;    ///< max_i |τ_w,i| [N·m]
   std::optional<double> peak_thrust;          ///< max_i |F_C,i| [N]; unknown for search points

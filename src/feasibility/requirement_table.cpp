@@ -61,6 +61,7 @@ RequirementTable BuildRequirementTable(const std::vector<EvidenceRecord>& eviden
   n.count = static_cast<long>(failed.size());
   for (const EvidenceRecord* r : failed) {
     ++n.reasons[r->not_captured_reason];
+    ++n.diagnoses[r->diagnosis_reason.empty() ? std::string("unknown") : r->diagnosis_reason];
     if (Exceeds(r->peak_wheel_momentum, c.wheel_momentum)) ++n.exceeds["wheel_momentum"];
     if (Exceeds(r->peak_wheel_torque, c.wheel_torque)) ++n.exceeds["wheel_torque"];
     if (Exceeds(r->peak_thrust, c.thrust_per_axis)) ++n.exceeds["thrust_per_axis"];

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "analysis/diagnosis_json.h"
 #include "analysis/json_values.h"
 
 namespace tumbledock::feasibility {
@@ -72,9 +73,17 @@ std::string NonCaptureSummary::Text() const {
   return o.str();
 }
 
+std::string NonCaptureSummary::DiagnosisText() const {
+  return analysis::ReasonShareText(diagnoses);
+}
+
 nlohmann::json NonCaptureSummary::ToJson() const {
-  return nlohmann::json{{"count", count}, {"reasons", reasons}, {"exceeds", exceeds},
-                        {"worst", worst}};
+  return nlohmann::json{{"count", count},
+                        {"reasons", reasons},
+                        {"exceeds", exceeds},
+                        {"worst", worst},
+                        {"diagnoses", analysis::ReasonCountsJson(diagnoses)},
+                        {"diagnosis_text", DiagnosisText()}};
 }
 
 std::string Requirement::Summary() const {

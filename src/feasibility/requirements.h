@@ -43,7 +43,14 @@ struct NonCaptureSummary {
   std::map<std::string, long> reasons;  ///< reason (evidence.h NotCapturedReason) → cases
   std::map<std::string, long> exceeds;  ///< requirement name → cases whose demand exceeds it
   std::vector<std::string> worst;       ///< at most kWorstListed labels
+  /// diagnosis reason (EvidenceRecord::diagnosis_reason; "unknown" when a record has none) →
+  /// cases: why they did not capture, beside the status-based `reasons`.
+  std::map<std::string, long> diagnoses;
+  /// "time limit (errors still shrinking): 83 % of non-capturing cases (5 of 6); ..."; "" when
+  /// none (analysis::ReasonShareText).
+  std::string DiagnosisText() const;
   /// "6 cases did not capture (time limit: 6; worst: montecarlo case 9, ...)"; "" when none.
+  /// (Unchanged by the diagnosis, which has its own DiagnosisText and JSON keys.)
   std::string Text() const;
   nlohmann::json ToJson() const;
 };

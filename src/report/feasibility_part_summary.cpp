@@ -17,7 +17,9 @@ json SimulationSummary(const json& r) {
               {"peak_wheel_momentum_per_wheel_Nms", r["peak_wheel_momentum_per_wheel"]},
               {"peak_wheel_torque_Nm", r["peak_wheel_torque"]},
               {"peak_thrust_N", r["peak_thrust"]},
-              {"delta_v_m_s", r["delta_v"]}};
+              {"delta_v_m_s", r["delta_v"]},
+              {"not_captured_reason", r.contains("diagnosis") ? r["diagnosis"].value("message", json(""))
+                                                              : json("")}};
 }
 
 json WorstCaseSummary(const json& r) {
@@ -88,7 +90,8 @@ json CampaignSummary(const json& r) {
            {"status_counts", sm["status_counts"]},
            {"captured_cases", sm.value("captured", json())},
            {"peak_wheel_momentum_Nms", sm["peak_wheel_momentum"].value("quantiles", json::object())},
-           {"correlation_with_peak_wheel_momentum", sm["correlation_with_peak_wheel_momentum"]}};
+           {"correlation_with_peak_wheel_momentum", sm["correlation_with_peak_wheel_momentum"]},
+           {"not_captured_reasons", sm.value("reason_text", json(""))}};
   if (sm["worst_case"].is_object()) out["worst_case_index"] = sm["worst_case"].value("index", json());
   return out;
 }

@@ -62,6 +62,7 @@ std::string RenderHtmlReport(const json& report, const std::string& directory) {
     html += "<p>" + Esc(study["description"]) + "</p>\n";
   }
   html += internal::VerdictSection(result);
+  html += internal::DiagnosisLine(result);
   html += internal::RequirementTable(result);
   html += internal::WheelRecommendation(result);
 

@@ -23,6 +23,9 @@ std::string NumbersTable(const nlohmann::json& object);
 std::string VerdictSection(const nlohmann::json& result);
 std::string RequirementTable(const nlohmann::json& result);
 std::string WheelRecommendation(const nlohmann::json& result);
+/// Why it did not capture, one line: a simulation's diagnosis message, a campaign's reason_text,
+/// a feasibility report's not_captured.diagnosis_text; "" when everything captured.
+std::string DiagnosisLine(const nlohmann::json& result);
 /// A part's quality gate beside its heading.
 std::string QualityBadge(const nlohmann::json& part);
 /// The model's assumptions and limits a reader must keep in mind (the same on every page).

@@ -38,6 +38,20 @@ std::string WheelRecommendation(const json& result) {
   return html;
 }
 
+std::string DiagnosisLine(const json& result) {
+  std::string text;
+  if (result.contains("diagnosis") && result["diagnosis"].is_object()) {
+    const json& d = result["diagnosis"];
+    if (d.value("reason", std::string("none")) != "none") text = d.value("message", std::string(""));
+  } else if (result.contains("summary") && result["summary"].is_object()) {
+    text = result["summary"].value("reason_text", std::string(""));
+  } else if (result.contains("not_captured") && result["not_captured"].is_object()) {
+    text = result["not_captured"].value("diagnosis_text", std::string(""));
+  }
+  if (text.empty()) return "";
+  return "<p class=\"bad\" id=\"diagnosis\">Why not captured: " + HtmlEscape(text) + "</p>\n";
+}
+
 std::string QualityBadge(const json& part) {
   if (!part.contains("quality") || !part["quality"].is_object()) return "";
   const json& q = part["quality"];

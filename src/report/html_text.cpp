@@ -69,7 +69,11 @@ void FlattenRows(const json& object, const std::string& prefix, const json& unit
   constexpr std::size_t kMaxRows = 120;  // a table longer than this is no longer read
   for (auto it = object.begin(); it != object.end() && rows->size() < kMaxRows; ++it) {
     const std::string& key = it.key();
-    if (key == "files" || key == "units" || key == "line" || key == "sweep_curve") continue;
+    // diagnosis: one readable line of its own (internal::DiagnosisLine), not a table's rows.
+    if (key == "files" || key == "units" || key == "line" || key == "sweep_curve" ||
+        key == "diagnosis") {
+      continue;
+    }
     const std::string label = prefix.empty() ? key : prefix + " / " + key;
     const json& v = it.value();
     const bool short_vector =

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "analysis/diagnosis_json.h"
 #include "analysis/json_values.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
@@ -108,6 +109,7 @@ nlohmann::json SimulationResultJson(const sim::RunMetrics& m, const dynamics::Ac
         {"warm_start_rejections", m.riccati_warm_start_rejections},
         {"max_relative_residual", m.max_riccati_residual}}},
       {"control_steps", m.control_steps},
+      {"diagnosis", analysis::DiagnosisJson(m.diagnosis)},
       {"units",
        {{"peak_wheel_momentum", "N·m·s"},
         {"peak_wheel_momentum_per_wheel", "N·m·s"},

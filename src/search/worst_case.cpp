@@ -38,6 +38,7 @@ PointOutcome FromJson(const json& j) {
   p.capture_time = j["capture_time"].is_number() ? j["capture_time"].get<double>() : 0.0;
   p.peak_wheel_torque = j.value("peak_wheel_torque", 0.0);
   p.end_time = j.value("end_time", 0.0);
+  p.diagnosis_reason = j.value("diagnosis_reason", "");
   return p;
 }
 
@@ -86,7 +87,8 @@ json PointOutcome::ToJson() const {
               {"captured", captured},
               {"capture_time", captured ? json(capture_time) : json(nullptr)},
               {"peak_wheel_torque", peak_wheel_torque},
-              {"end_time", end_time}};
+              {"end_time", end_time},
+              {"diagnosis_reason", diagnosis_reason}};
 }
 
 Box SearchBox(const UncertainSet& set) {
@@ -166,6 +168,7 @@ PointOutcome EvaluatePoint(const scenario::SimulationSpec& base, const Uncertain
   p.capture_time = m.capture_time;
   p.peak_wheel_torque = m.peak_wheel_torque;
   p.end_time = m.end_time;
+  p.diagnosis_reason = sim::ToString(m.diagnosis.reason);
   return p;
 }
 

@@ -82,6 +82,9 @@ struct PointOutcome {
   double capture_time = 0.0;           ///< [s]
   double peak_wheel_torque = 0.0;      ///< max_i |τ_w,i| applied [N·m]
   double end_time = 0.0;               ///< [s]
+  /// Why the run did not capture (sim/run_diagnosis.h reason name; "none" when it captured;
+  /// "" when read from an evaluation written before the diagnosis existed).
+  std::string diagnosis_reason;
   nlohmann::json ToJson() const;
 };
 

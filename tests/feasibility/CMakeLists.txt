@@ -8,3 +8,6 @@ tumbledock_add_test(feasibility_evidence_test SOURCES evidence_test.cpp
 tumbledock_add_test(feasibility_property_test SOURCES feasibility_property_test.cpp
   DEPS nlohmann_json::nlohmann_json tumbledock::test_support)
 add_dependencies(feasibility_property_test tumbledock)
+# Why non-capturing evidence did not capture, aggregated (real nominal runs, ≈ 0.3 s).
+tumbledock_add_test(feasibility_diagnosis_aggregation_test SOURCES diagnosis_aggregation_test.cpp
+  DEPS tumbledock::feasibility tumbledock::test_support)
