@@ -113,6 +113,21 @@ TEST(RelativeTranslation, MatchesTwoKeplerOrbitsOverOnePeriod) {
   }
 }
 
+TEST(RelativeTranslation, MatchesTwoKeplerOrbitsOnAnEccentricOrbit) {
+  // e = 0.3 (perigee 7000 km, apogee 13000 km): the orbital rate varies 3.4× around the orbit, so
+  // every ν̇, ν̈ term of the exact relative dynamics is exercised; the same 1 mm over a period.
+  OrbitElements elements = test_support::NominalOrbit();
+  elements.semi_major_axis = 1.0e7;
+  elements.eccentricity = 0.3;
+  const Oracle o = MakeOracle(elements, kR0_O, kV0_O);
+  const double h = 1.0;
+  const int steps = static_cast<int>(std::ceil(o.debris.period() / h));
+  const RunError err = IntegrateRelative(o, h, steps, 10);
+  std::printf("[ measured ] e = 0.3: relative motion vs two Kepler orbits, RK4 h = 1 s, %d s: "
+              "max |dr| = %.3e m\n", steps, err.max_position);
+  EXPECT_LT(err.max_position, kPositionTol);
+}
+
 TEST(RelativeTranslation, PlantMatchesTwoKeplerOrbits) {
   // The full plant with no command: its translational block must be the same nonlinear motion
   // (the attitude blocks evolve too, but without thrust they do not couple into translation).

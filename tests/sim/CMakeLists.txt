@@ -5,3 +5,4 @@ tumbledock_add_test(sim_control_law_test SOURCES control_law_test.cpp DEPS tumbl
 tumbledock_add_test(sim_auto_weights_test SOURCES auto_weights_test.cpp DEPS tumbledock::study tumbledock::test_support)
 tumbledock_add_test(sim_graceful_saturation_test SOURCES graceful_saturation_test.cpp DEPS tumbledock::study tumbledock::test_support)
 tumbledock_add_test(sim_run_diagnosis_test SOURCES run_diagnosis_test.cpp DEPS tumbledock::sim tumbledock::test_support)
+tumbledock_add_test(sim_general_target_capture_test SOURCES general_target_capture_test.cpp DEPS tumbledock::study tumbledock::test_support)
