@@ -136,9 +136,12 @@ InitialConditions ReadInitial(StudyReader& r) {
 bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSettings* s) {
   const bool explicit_values = r.Has("/control/sdre/R_wheel") || r.Has("/control/sdre/R_thrust") ||
                                r.Has("/control/sdre/Q_diagonal") || r.Has("/control/sdre/R_diagonal");
-  if (explicit_values && r.Has("/control/sdre/weights")) {
-    r.AddIssue("/control/sdre/weights", "give either \"weights\" or explicit R_wheel, R_thrust, "
-                                        "Q_diagonal, not both");
+  // Explicit values are the paper's weights with some replaced: only "auto" contradicts them.
+  if (explicit_values && r.Has("/control/sdre/weights") &&
+      ReadEnum(r, "/control/sdre/weights", WeightSource::kAuto, kWeightSources) ==
+          WeightSource::kAuto) {
+    r.AddIssue("/control/sdre/weights", "\"auto\" derives the weights: give either it or explicit "
+                                        "R_wheel, R_thrust, R_diagonal, Q_diagonal, not both");
   }
   if (!explicit_values &&
       ReadEnum(r, "/control/sdre/weights", WeightSource::kAuto, kWeightSources) ==

@@ -36,6 +36,7 @@ json CheckStudy() {
     "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
     "chaser": {"misalignment": {"magnitude_mm": 3, "direction_C": [1, -2, 3]}},
     "actuators": {"wheel_momentum_max_Nms": 1.0},
+    "control": {"sdre": {"weights": "paper"}},
     "simulation": {"duration_s": 120},
     "search": {
       "uncertain": {"debris_spin_direction": {"range": "sphere"}},

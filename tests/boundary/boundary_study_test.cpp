@@ -23,6 +23,7 @@ json SmallStudy() {
     "schema_version": 1, "kind": "boundary", "name": "boundary-test", "seed": 3,
     "debris": {"inertia_kg_m2": [1.1, 1.1, 1.1], "spin_deg_s": [10, -10, 20]},
     "actuators": {"wheel_momentum_max_Nms": 1.0},
+    "control": {"sdre": {"weights": "paper"}},
     "simulation": {"duration_s": 150},
     "search": {
       "uncertain": {"debris_spin_direction": {"range": "sphere"}},

@@ -105,10 +105,13 @@ TEST(RunDiagnosis, TinyWheelTorqueIsTheWheelTorqueLimit) {
 }
 
 TEST(RunDiagnosis, DivergenceWinsOverALimitAndTheMessageNamesTheLimit) {
-  // 1 mN·m per wheel: the attitude loop loses control and the run diverges (the state blows up
-  // within ≈ 160 s). Precedence: diverged is the reason; the limit is named beside it.
+  // 1 mN·m per wheel, clipped by the actuators (the controller unaware of it): the attitude loop
+  // loses control and the run diverges (the state blows up within ≈ 160 s). Precedence: diverged
+  // is the reason; the limit is named beside it. (Scaled into the limit by the controller, the
+  // same run stays bounded: 256 m off at 400 s, a wheel_torque_limit.)
   Case c;
   c.model.limits.wheel_torque = 1e-3;
+  c.sdre.scale_into_limits = false;
   const sim::RunMetrics m = RunCase(c);
   EXPECT_EQ(m.status, sim::RunStatus::kDiverged);
   EXPECT_EQ(m.diagnosis.reason, NonCaptureReason::kDiverged);

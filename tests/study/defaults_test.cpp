@@ -130,6 +130,7 @@ const std::vector<json>& Contexts() {
   static const std::vector<json> contexts = {
       json::object(),
       json::parse(R"({"control": {"mode": "constant"}})"),
+      json::parse(R"({"control": {"sdre": {"weights": "paper"}}})"),
       json::parse(R"({"debris": {"inertia_ratio": 1.0}})"),
       json::parse(R"({"boundary": {"design": "sobol"}})"),
       json::parse(R"({"boundary": {"reference": {"spin_deg_s": 23.9}}})"),
