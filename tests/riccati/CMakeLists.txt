@@ -3,10 +3,15 @@
 add_library(tumbledock_riccati_test_support STATIC slicot_oracle.cpp)
 target_include_directories(tumbledock_riccati_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tumbledock_riccati_test_support
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen tumbledock_test_eigen_oracles
   PRIVATE ${SLICOT_LIBRARY} LAPACK::LAPACK BLAS::BLAS gfortran)
 tumbledock_target_defaults(tumbledock_riccati_test_support)
 
+# The CARE checks of care_checks.h, instantiated once for the sizes the tests use (two sources,
+# so that they compile side by side).
+tumbledock_add_test(riccati_care_checks
+  SOURCES care_checks.cpp care_checks_sdre.cpp
+  DEPS tumbledock::riccati tumbledock_riccati_test_support)
 tumbledock_add_test(riccati_care_test
   SOURCES care_test.cpp
   DEPS tumbledock::riccati tumbledock_riccati_test_support)

@@ -1,5 +1,10 @@
 #pragma once
 /// Shared assertions of the CARE tests: what defines a stabilising solution.
+///
+/// IndependentResidual and ExpectStabilisingSolution are instantiated once, in care_checks.cpp
+/// (and care_checks_sdre.cpp), for the (N, M) of TUMBLEDOCK_RICCATI_TEST_FOR_EACH_SIZE below: each
+/// brings Eigen's symmetric and general eigensolvers, ≈ 20 s of compile time per size that every
+/// test file using it paid again (issue 13). Another size is instantiated where it is used.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -8,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "riccati/care.h"
+#include "support/eigen_oracles.h"
 
 namespace tumbledock::riccati::testing {
 
@@ -46,10 +52,10 @@ double IndependentResidual(const Eigen::Matrix<double, N, N>& A,
   return residual.norm() / Q.norm();
 }
 
+/// max Re λ(X) by Eigen's general eigensolver (independent of the library's spectral abscissa).
 template <int N>
 double MaxRealPart(const Eigen::Matrix<double, N, N>& X) {
-  const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(X, false);
-  return solver.eigenvalues().real().maxCoeff();
+  return test_support::EigenSolverMaxRealPart<N>(X);
 }
 
 /// Asserts that `result` is a stabilising solution of (A, B, Q, R), equal to `P_reference`
@@ -84,5 +90,22 @@ void ExpectStabilisingSolution(const std::string& what, const Eigen::Matrix<doub
   EXPECT_LT(max_real, 0.0) << "closed loop not Hurwitz";
   EXPECT_NEAR(result.max_closed_loop_real_part, max_real, kClosedLoopAgreement * A_closed.norm());
 }
+
+/// The (N, M) instantiated once (care_checks.cpp: the closed forms; care_checks_sdre.cpp: the
+/// SDRE-shaped problem and its halves).
+#define TUMBLEDOCK_RICCATI_TEST_FOR_EACH_SIZE(X) X(1, 1) X(2, 1) X(2, 2) X(6, 3) X(12, 6)
+#define TUMBLEDOCK_RICCATI_TEST_CHECKS(EXTERN, N, M)                                            \
+  EXTERN template double IndependentResidual<N, M>(                                           \
+      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, N, M>&,                \
+      const Eigen::Matrix<double, N, N>&, const Eigen::Matrix<double, M, M>&,                \
+      const Eigen::Matrix<double, N, N>&);                                                    \
+  EXTERN template void ExpectStabilisingSolution<N, M>(                                       \
+      const std::string&, const Eigen::Matrix<double, N, N>&,                                 \
+      const Eigen::Matrix<double, N, M>&, const Eigen::Matrix<double, N, N>&,                \
+      const Eigen::Matrix<double, M, M>&, const CareResult<N>&,                               \
+      const Eigen::Matrix<double, N, N>&, double, double);
+#define TUMBLEDOCK_RICCATI_TEST_DECLARE_CHECKS(N, M) TUMBLEDOCK_RICCATI_TEST_CHECKS(extern, N, M)
+TUMBLEDOCK_RICCATI_TEST_FOR_EACH_SIZE(TUMBLEDOCK_RICCATI_TEST_DECLARE_CHECKS)
+#undef TUMBLEDOCK_RICCATI_TEST_DECLARE_CHECKS
 
 }  // namespace tumbledock::riccati::testing

@@ -13,6 +13,7 @@
 #include "riccati/care_internal.h"
 #include "riccati/spectral_abscissa.h"
 #include "sdre_instances.h"
+#include "support/eigen_oracles.h"
 
 namespace tumbledock::riccati {
 namespace {
@@ -28,11 +29,11 @@ Eigen::Matrix<double, N, N> RandomMatrix(SplitMix64& rng, double amplitude = 1.0
   return X;
 }
 
-/// max Re λ by Eigen's general eigensolver (complex eigenvalues, no Schur shortcut).
+/// max Re λ by Eigen's general eigensolver (complex eigenvalues, no Schur shortcut), compiled once
+/// for the sizes used here (support/eigen_oracles.h).
 template <int N>
 double ReferenceAbscissa(const Eigen::Matrix<double, N, N>& X) {
-  const Eigen::EigenSolver<Eigen::Matrix<double, N, N>> solver(X, /*computeEigenvectors=*/false);
-  return solver.eigenvalues().real().maxCoeff();
+  return test_support::EigenSolverMaxRealPart<N>(X);
 }
 
 /// An orthogonal matrix from the QR factorisation of a random one (cond = 1, so similarity

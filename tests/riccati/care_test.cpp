@@ -271,8 +271,10 @@ TEST(CareBlockSplit, BlockDiagonalSdreProblemIsSplit) {
     const CareResult<12> split = SolveCare<12, 6>(c.A, c.B, c.Q, c.R);
     EXPECT_EQ(split.method, CareMethod::kBlockSplit);
     const CareResult<12> schur = SolveCareSchur<12, 6>(c.A, c.B, c.Q, c.R);
-    ExpectStabilisingSolution<12, 6>("split vs Schur " + std::to_string(index), c.A, c.B, c.Q,
-                                     c.R, split, schur.P);
+    // std::string + std::string: with the check no longer inlined, GCC 12 reports a false
+    // -Warray-bounds for const char* + std::string&& here (the string's move, after inlining).
+    ExpectStabilisingSolution<12, 6>(std::string("split vs Schur ") + std::to_string(index), c.A,
+                                     c.B, c.Q, c.R, split, schur.P);
     EXPECT_TRUE((split.P.topRightCorner<6, 6>().array() == 0.0).all());
     EXPECT_GT(split.iterations, 0);
     // The reported residuals are combined from the halves' term norms (root sum of squares);
