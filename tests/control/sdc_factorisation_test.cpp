@@ -19,6 +19,7 @@
 #include "dynamics/relative_translation.h"
 #include "math/rotation.h"
 #include "support/controller_oracles.h"
+#include "support/eigen_oracles.h"
 #include "support/nominal_case.h"
 #include "support/random_states.h"
 
@@ -294,16 +295,18 @@ TEST(SdcFactorisation, ControllableAlongNominalLikeStates) {
       EXPECT_GT(ratio, kRankThreshold) << "rank [B AB] < 12 at x = " << x.transpose()
                                        << "\nsingular values " << svd.singularValues().transpose();
       // PBH: rank [A − λI, B] = 12 for every eigenvalue λ of A.
-      const Eigen::EigenSolver<Matrix12d> es(sdc.A);
+      // Eigen::EigenSolver<Matrix12d>(sdc.A), compiled once (support/eigen_oracles.h).
+      const Eigen::Matrix<std::complex<double>, 12, 1> eigenvalues =
+          test_support::GeneralEigenvalues<12>(sdc.A, /*compute_eigenvectors=*/true);
       for (int j = 0; j < 12; ++j) {
         Eigen::Matrix<std::complex<double>, 12, 18> pbh;
         pbh << sdc.A.cast<std::complex<double>>() -
-                   es.eigenvalues()(j) * Matrix12d::Identity().cast<std::complex<double>>(),
+                   eigenvalues(j) * Matrix12d::Identity().cast<std::complex<double>>(),
             sdc.B.cast<std::complex<double>>();
         const Eigen::JacobiSVD<Eigen::Matrix<std::complex<double>, 12, 18>> psvd(pbh);
         const double pr = psvd.singularValues()(11) / psvd.singularValues()(0);
         worst_pbh = std::min(worst_pbh, pr);
-        EXPECT_GT(pr, kRankThreshold) << "PBH fails at λ = " << es.eigenvalues()(j);
+        EXPECT_GT(pr, kRankThreshold) << "PBH fails at λ = " << eigenvalues(j);
       }
     }
     std::printf("controllability (coupled=%d): min σ12/σ1 of [B AB] %.3e, min PBH ratio %.3e\n",

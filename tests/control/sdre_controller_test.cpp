@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -19,6 +20,7 @@
 #include "math/rk4.h"
 #include "math/rotation.h"
 #include "support/controller_oracles.h"
+#include "support/eigen_oracles.h"
 #include "support/nominal_case.h"
 
 // Counting global allocator: the SDC model must not touch the heap (STYLE.md hot-path rule).
@@ -158,8 +160,11 @@ TEST_P(EquilibriumGain, IsTheLqrGainOfTheLinearisation) {
               ToString(GetParam()), (J_truth - sdc.A).norm() / sdc.A.norm(), gain_error,
               solver_error, K_lqr.norm());
   // The closed loop of the linearisation is Hurwitz.
-  const Eigen::EigenSolver<Matrix12d> es(sdc.A - B_design * step.gain);
-  EXPECT_LT(es.eigenvalues().real().maxCoeff(), 0.0) << es.eigenvalues().transpose();
+  // Eigen::EigenSolver<Matrix12d>, compiled once (support/eigen_oracles.h).
+  const Eigen::Matrix<std::complex<double>, 12, 1> eigenvalues =
+      test_support::GeneralEigenvalues<12>(sdc.A - B_design * step.gain,
+                                           /*compute_eigenvectors=*/true);
+  EXPECT_LT(eigenvalues.real().maxCoeff(), 0.0) << eigenvalues.transpose();
 }
 
 INSTANTIATE_TEST_SUITE_P(Coupling, EquilibriumGain,
