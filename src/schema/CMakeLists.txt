@@ -14,7 +14,8 @@ target_include_directories(tumbledock_schema PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
 # GCC 12 reports a false -Wrestrict inside valijson's json_pointer.hpp (std::string::replace after
 # inlining), and with the precompiled header a false -Wstringop-overflow there too (a memcpy bound
 # "between 2^63+2 and 2^64-1" in std::string::replace, json_pointer.hpp:36, and in operator+ of
-# validation_visitor.hpp:1136); it is third-party code, so the suppressions are confined to the one
-# file including it.
+# validation_visitor.hpp:1136); without that one GCC reports the same memcpy as -Warray-bounds
+# ("pointer overflow"). It is third-party code, so the suppressions are confined to the one file
+# including it.
 set_source_files_properties(schema_validation.cpp PROPERTIES
-  COMPILE_OPTIONS "-Wno-restrict;-Wno-stringop-overflow")
+  COMPILE_OPTIONS "-Wno-restrict;-Wno-stringop-overflow;-Wno-array-bounds")
