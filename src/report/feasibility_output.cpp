@@ -4,6 +4,8 @@
 
 #include "analysis/json_values.h"
 #include "core/atomic_file.h"
+#include "report/controller_weights_output.h"
+#include "study/study.h"
 
 namespace tumbledock::report {
 namespace {
@@ -79,7 +81,7 @@ json PartJson(const feasibility::PartOutcome& p) {
 
 }  // namespace
 
-Written WriteOutputs(const OutputTarget& target, const study::FeasibilityJob&,
+Written WriteOutputs(const OutputTarget& target, const study::FeasibilityJob& job,
                      const feasibility::FeasibilityOutcome& o) {
   std::string evidence_text;
   for (const EvidenceRecord& r : o.evidence) evidence_text += r.ToJson().dump() + "\n";
@@ -112,6 +114,11 @@ Written WriteOutputs(const OutputTarget& target, const study::FeasibilityJob&,
                     {"simulations", o.simulations},
                     {"units", {{"margin_required", "-"}, {"wall_time_s", "s"}}},
                     {"files", {{"evidence", kEvidenceFile}}}};
+  // The weights every part ran with, and for automatic ones the rule's derivation (the parts
+  // receive them as explicit values).
+  if (job.study != nullptr) {
+    out.result["controller_weights"] = ControllerWeightsJson(job.study->simulation.control);
+  }
   WriteReport(target, out.result);
   return out;
 }
