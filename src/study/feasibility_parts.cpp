@@ -19,12 +19,13 @@ std::vector<FeasibilityPart> FeasibilityParts(const Study& s) {
   const feasibility::FeasibilityParts& p = s.feasibility.parts;
   return {
       {"nominal", "simulation",
-       "The nominal docking of the debris as described, limits lifted (see below): the demands "
-       "of the nominal case.",
+       "The nominal docking of the debris as described, the wheel momentum envelope lifted (and "
+       "the torque and thrust limits when the actuators clip the command): the demands of the "
+       "nominal case.",
        true, true, {}},
       {"montecarlo", "montecarlo",
-       "Monte Carlo over the uncertainty (the campaign section), limits lifted: the spread of "
-       "the demands and the cases that set them.",
+       "Monte Carlo over the uncertainty (the campaign section), limits lifted as for the "
+       "nominal docking: the spread of the demands and the cases that set them.",
        p.montecarlo, true, {"campaign"}},
       {"worstcase", "worstcase",
        "NLopt worst-case search over the search section's uncertain set, limits lifted, started "
