@@ -9,19 +9,7 @@
 namespace tumbledock::control {
 namespace {
 
-/// A command as the actuators see it, in C.
-struct Realised {
-  Vector3d tau_w_C = Vector3d::Zero();
-  Vector3d F_C = Vector3d::Zero();
-};
-
-Realised Realise(const Vector3d& tau_C, const Vector3d& F_O, const Matrix3d& R_OC,
-                 const Vector3d& d_C) {
-  Realised r;
-  r.F_C.noalias() = R_OC.transpose() * F_O;
-  r.tau_w_C = tau_C + d_C.cross(r.F_C);
-  return r;
-}
+using Realised = dynamics::ActuatorCommand;  // a command as the actuators see it, in C
 
 /// Largest s in [0, 1] with |base_i + s·step_i| ≤ limit for every i (base within the limit).
 double LargestScale(const Vector3d& base, const Vector3d& step, double limit) {
@@ -50,6 +38,14 @@ Realised Add(const Realised& a, double s, const Realised& b) {
 
 }  // namespace
 
+dynamics::ActuatorCommand RealiseInput(const Vector3d& tau_C, const Vector3d& F_O,
+                                       const Matrix3d& R_OC, const Vector3d& thrust_offset_C) {
+  dynamics::ActuatorCommand c;
+  c.F_C.noalias() = R_OC.transpose() * F_O;
+  c.tau_w_C = tau_C + thrust_offset_C.cross(c.F_C);
+  return c;
+}
+
 bool HasCommandLimits(const dynamics::ActuatorLimits& limits) {
   return limits.wheel_torque.has_value() || limits.thrust_per_axis.has_value();
 }
@@ -60,11 +56,11 @@ LimitedInput ScaleIntoLimits(const CommandParts& parts, const Matrix3d& R_OC,
   LimitedInput out;
   const Vector3d tau_ff = parts.u_ff.segment<3>(kInputTorque);
   const Vector3d F_ff = parts.u_ff.segment<3>(kInputForce);
-  const Realised feedforward = Realise(tau_ff, F_ff, R_OC, thrust_offset_C);
+  const Realised feedforward = RealiseInput(tau_ff, F_ff, R_OC, thrust_offset_C);
   const Realised attitude =
-      Realise(parts.tau_feedback_C, parts.F_coupling_O, R_OC, thrust_offset_C);
+      RealiseInput(parts.tau_feedback_C, parts.F_coupling_O, R_OC, thrust_offset_C);
   const Realised translation =
-      Realise(Vector3d::Zero(), parts.F_feedback_O, R_OC, thrust_offset_C);
+      RealiseInput(Vector3d::Zero(), parts.F_feedback_O, R_OC, thrust_offset_C);
 
   out.feedforward_scale = LargestScale(Realised{}, feedforward, limits);
   if (out.feedforward_scale < 1.0) {

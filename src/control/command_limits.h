@@ -40,6 +40,11 @@ struct LimitedInput {
   double translation_scale = 1.0;
 };
 
+/// The actuator command of an input as the thrusters and wheels realise it:
+/// F_C = R_OCᵀ·F_O, τ_w = τ' + d̂_C × F_C (d̂ the misalignment the controller compensates).
+dynamics::ActuatorCommand RealiseInput(const Vector3d& tau_C, const Vector3d& F_O,
+                                       const Matrix3d& R_OC, const Vector3d& thrust_offset_C);
+
 /// True when the limits bound the command at all (a wheel-torque or a thrust limit is set).
 bool HasCommandLimits(const dynamics::ActuatorLimits& limits);
 

@@ -146,11 +146,8 @@ Vector6d SdreController::Feedforward(const SdcModel& model) const {
 
 dynamics::ActuatorCommand SdreController::CommandFromInput(const RelativeKinematics& k,
                                                            const Vector6d& u) const {
-  dynamics::ActuatorCommand command;
-  command.F_C = k.R_OC.transpose() * u.segment<3>(kInputForce);
-  command.tau_w_C =
-      u.segment<3>(kInputTorque) + settings_.assumed_thrust_offset_C.cross(command.F_C);
-  return command;
+  return RealiseInput(u.segment<3>(kInputTorque), u.segment<3>(kInputForce), k.R_OC,
+                      settings_.assumed_thrust_offset_C);
 }
 
 void SdreController::SetCommand(const RelativeKinematics& k, const FeedbackInput& feedback,

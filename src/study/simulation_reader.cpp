@@ -130,23 +130,35 @@ InitialConditions ReadInitial(StudyReader& r) {
   return ic;
 }
 
+/// The diagonal of the square matrix `m` from the array at `at` (present): `expected` is the
+/// issue when it is not an array of m's size.
+template <typename Matrix>
+void ReadDiagonal(StudyReader& r, const std::string& at, const Bounds& bounds,
+                  const char* expected, Matrix* m) {
+  const nlohmann::json& values = r.document().at(nlohmann::json::json_pointer(at));
+  const int n = static_cast<int>(m->rows());
+  if (!values.is_array() || values.size() != static_cast<size_t>(n)) {
+    r.AddIssue(at, expected);
+    return;
+  }
+  for (int i = 0; i < n; ++i) (*m)(i, i) = r.RequiredNumber(at + "/" + std::to_string(i), bounds);
+}
+
 /// Q and R: explicit values (any of R_wheel, R_thrust, R_diagonal, Q_diagonal; the others the
-/// paper's), or
-/// by "weights". Returns true when the automatic rule is to set them (once the whole spec is read).
+/// paper's), or by "weights". Returns true when the automatic rule is to set them (once the whole
+/// spec is read).
 bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSettings* s) {
   const bool explicit_values = r.Has("/control/sdre/R_wheel") || r.Has("/control/sdre/R_thrust") ||
                                r.Has("/control/sdre/Q_diagonal") || r.Has("/control/sdre/R_diagonal");
   // Explicit values are the paper's weights with some replaced: only "auto" contradicts them.
-  if (explicit_values && r.Has("/control/sdre/weights") &&
-      ReadEnum(r, "/control/sdre/weights", WeightSource::kAuto, kWeightSources) ==
-          WeightSource::kAuto) {
-    r.AddIssue("/control/sdre/weights", "\"auto\" derives the weights: give either it or explicit "
-                                        "R_wheel, R_thrust, R_diagonal, Q_diagonal, not both");
-  }
-  if (!explicit_values &&
-      ReadEnum(r, "/control/sdre/weights", WeightSource::kAuto, kWeightSources) ==
-          WeightSource::kAuto) {
-    return true;
+  if (!explicit_values || r.Has("/control/sdre/weights")) {
+    if (ReadEnum(r, "/control/sdre/weights", WeightSource::kAuto, kWeightSources) ==
+        WeightSource::kAuto) {
+      if (!explicit_values) return true;
+      r.AddIssue("/control/sdre/weights", "\"auto\" derives the weights: give either it or "
+                                          "explicit R_wheel, R_thrust, R_diagonal, Q_diagonal, "
+                                          "not both");
+    }
   }
   s->R.setZero();
   if (r.Has("/control/sdre/R_diagonal")) {
@@ -154,16 +166,8 @@ bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSe
     if (r.Has("/control/sdre/R_wheel") || r.Has("/control/sdre/R_thrust")) {
       r.AddIssue("/control/sdre/R_diagonal", "give either R_diagonal or R_wheel and R_thrust");
     }
-    const nlohmann::json& rd =
-        r.document().at(nlohmann::json::json_pointer("/control/sdre/R_diagonal"));
-    if (!rd.is_array() || rd.size() != 6) {
-      r.AddIssue("/control/sdre/R_diagonal", "expected 6 positive numbers");
-    } else {
-      for (int i = 0; i < 6; ++i) {
-        s->R(i, i) = r.RequiredNumber("/control/sdre/R_diagonal/" + std::to_string(i),
-                                      Bounds::Positive());
-      }
-    }
+    ReadDiagonal(r, "/control/sdre/R_diagonal", Bounds::Positive(), "expected 6 positive numbers",
+                 &s->R);
   } else {
     // R = diag(R̃·I3, R_F·I3) (control/sdre_weights.h).
     const double r_wheel = r.Number("/control/sdre/R_wheel", d.R(0, 0), Bounds::Positive());
@@ -172,15 +176,8 @@ bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSe
   }
   s->Q = d.Q;
   if (r.Has("/control/sdre/Q_diagonal")) {
-    const nlohmann::json& q = r.document().at(nlohmann::json::json_pointer("/control/sdre/Q_diagonal"));
-    if (!q.is_array() || q.size() != 12) {
-      r.AddIssue("/control/sdre/Q_diagonal", "expected 12 non-negative numbers");
-    } else {
-      for (int i = 0; i < 12; ++i) {
-        s->Q(i, i) = r.RequiredNumber("/control/sdre/Q_diagonal/" + std::to_string(i),
-                                      Bounds::NonNegative());
-      }
-    }
+    ReadDiagonal(r, "/control/sdre/Q_diagonal", Bounds::NonNegative(),
+                 "expected 12 non-negative numbers", &s->Q);
   } else {
     const Vector12d q = d.Q.diagonal();
     r.resolved()[nlohmann::json::json_pointer("/control/sdre/Q_diagonal")] =

@@ -39,11 +39,13 @@ GripCheck RebuiltAt(const sim::TrajectorySample& s, const scenario::SimulationSp
   return GripCheck{p_I.norm(), std::acos(cos_angle)};
 }
 
-void ExpectCapturedAndConsistent(const json& document) {
+// Runs the document and checks it (file comment); returns the run for a test's own checks.
+test_support::RecordedRun ExpectCapturedAndConsistent(const json& document) {
   const study::Study s = test_support::LoadTestStudy(document);
-  ASSERT_TRUE(s.simulation.control.auto_weights.has_value());
+  EXPECT_TRUE(s.simulation.control.auto_weights.has_value());
   const test_support::RecordedRun run = test_support::RecordSpec(s.simulation);
-  ASSERT_TRUE(run.metrics.captured) << run.metrics.message;
+  EXPECT_TRUE(run.metrics.captured) << run.metrics.message;
+  if (!run.metrics.captured || run.samples.empty()) return run;
   // The uncontrolled debris: |H| in I and T constant (RK4 at 0.1 s over ≈ 10³ s keeps both to
   // ≈ 1e-10 for these rates; 1e-8 leaves room and still catches any coupling into the debris).
   const Matrix3d I_D = s.simulation.plant.debris.inertia_D;
@@ -63,6 +65,7 @@ void ExpectCapturedAndConsistent(const json& document) {
   std::printf("[ measured ] %s: captured at %.1f s, grip distance %.2e m and attitude %.2e deg "
               "at the end of the dwell (rebuilt in I)\n", document["name"].get<std::string>().c_str(),
               run.metrics.capture_time, end.distance, end.attitude / kDegToRad);
+  return run;
 }
 
 TEST(GeneralTargetCapture, TriaxialDebrisTumblingNearItsIntermediateAxis) {
@@ -71,9 +74,9 @@ TEST(GeneralTargetCapture, TriaxialDebrisTumblingNearItsIntermediateAxis) {
   d["debris"]["inertia_kg_m2"] = {0.8, 1.1, 1.7};  // I1 < I2 < I3
   d["debris"]["spin_deg_s"] = {0.5, 12.0, 0.5};    // near the intermediate axis: it flips
   d["simulation"]["duration_s"] = 900;
-  ExpectCapturedAndConsistent(d);
+  const test_support::RecordedRun run = ExpectCapturedAndConsistent(d);
+  ASSERT_FALSE(run.samples.empty());
   // The tumble is really unstable over the approach (else the case tests nothing new).
-  const test_support::RecordedRun run = test_support::RecordStudy(d);
   double flip = 0.0;
   const Vector3d w0 = run.samples.front().state.w_DI_D.normalized();
   for (const sim::TrajectorySample& x : run.samples) {
