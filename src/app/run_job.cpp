@@ -56,9 +56,19 @@ std::string Summary(const study::WorstCaseJob&, const search::CheckedWorstCase& 
 
 std::string Summary(const study::DesignJob&, const search::DesignResult& d, const json&) {
   std::ostringstream o;
-  o << "R* = (R_wheel " << d.best_R_wheel << ", R_thrust " << d.best_R_thrust
-    << "), worst-case peak " << d.best.worst.peak_demanded_wheel_momentum << " N·m·s; "
-    << d.simulations << " simulations in " << d.wall_time << " s";
+  o << "best design (";
+  for (std::size_t i = 0; i < d.variables.size(); ++i) {
+    o << (i > 0 ? ", " : "") << d.variables[i].name << " " << d.best.values[i];
+  }
+  o << "): worst-case peak " << d.best.worst.peak_demanded_wheel_momentum << " N·m·s, ";
+  if (d.best.captured_in_time) {
+    o << "all " << d.best.cases << " cases capture within the time limit";
+  } else {
+    o << d.best.missed << " of " << d.best.cases << " cases MISS the time limit";
+  }
+  o << "; independent check: "
+    << (d.check && d.check->counterexample ? "found a worse point, reported" : "no worse point")
+    << "; " << d.simulations << " simulations in " << d.wall_time << " s";
   return o.str();
 }
 

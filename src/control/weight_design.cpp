@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include "control/relative_state.h"
@@ -212,6 +213,22 @@ WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule)
     d.R(kInputForce + i, kInputForce + i) = q_rho / (m * m * std::pow(w_t, 4));
   }
   return d;
+}
+
+void ScaleBandwidths(double attitude_scale, double translation_scale, Matrix12d* Q, Matrix6d* R) {
+  if (!(attitude_scale > 0.0) || !(translation_scale > 0.0) || !std::isfinite(attitude_scale) ||
+      !std::isfinite(translation_scale)) {
+    throw std::invalid_argument("bandwidth scales must be finite and > 0");
+  }
+  // As congruences (Q' = S·Q·S, R' = T·R·T), so weights with cross terms scale consistently.
+  Vector12d S = Vector12d::Ones();
+  Vector6d T = Vector6d::Ones();
+  S.segment<3>(kStateW).setConstant(1.0 / attitude_scale);
+  S.segment<3>(kStateV).setConstant(1.0 / translation_scale);
+  T.segment<3>(kInputTorque).setConstant(1.0 / (attitude_scale * attitude_scale));
+  T.segment<3>(kInputForce).setConstant(1.0 / (translation_scale * translation_scale));
+  *Q = S.asDiagonal() * *Q * S.asDiagonal();
+  *R = T.asDiagonal() * *R * T.asDiagonal();
 }
 
 }  // namespace tumbledock::control

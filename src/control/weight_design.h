@@ -91,4 +91,12 @@ struct WeightDesign {
 /// inertia, tolerances or time limit).
 WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule = {});
 
+/// Speeds the attitude channel by `attitude_scale` and the translation channel by
+/// `translation_scale` at unchanged damping, whatever the weights: Q_ω ÷ s_a², R̃ ÷ s_a⁴ and
+/// Q_v ÷ s_t², R_F ÷ s_t⁴ (Q_q, Q_ρ kept). Why: for the double integrator ÿ = b·u with weights
+/// (q, q_ẏ, R) the LQR loop has ω⁴ = b²·q/R and (2ζω)² = b²·q_ẏ/R + 2ω², so this substitution
+/// gives ω' = s·ω and ζ' = ζ exactly — the same response s times faster (docs/sdre.md §11). The
+/// design kind searches these scales. Throws std::invalid_argument for a scale that is not > 0.
+void ScaleBandwidths(double attitude_scale, double translation_scale, Matrix12d* Q, Matrix6d* R);
+
 }  // namespace tumbledock::control

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/constants.h"
+#include "report/controller_weights_output.h"
 #include "report/gnuplot.h"
 
 namespace tumbledock::report {
@@ -88,22 +89,36 @@ std::string PlotBestSoFar(const std::string& dir, const std::string& title,
   return w.empty() ? "best_so_far.png" : "";
 }
 
+/// The design's worst case against its first varied variable (the curve's axis), designs that
+/// let a case miss the time limit drawn apart.
 std::string DesignCurve(const std::string& dir, const std::string& title,
                         const search::DesignResult& d, std::string* warning) {
+  std::size_t axis = 0;
+  while (axis + 1 < d.variables.size() && !d.variables[axis].Varied()) ++axis;
+  const std::string& name = d.variables[axis].name;
   std::ostringstream dat;
-  dat << "# R_wheel worst_peak_Nms objective_Nms\n";
+  dat << "# " << name << " worst_peak_Nms objective_Nms captured_in_time\n";
   for (const search::DesignPoint& p : d.curve) {
-    dat << p.R_wheel << " " << p.worst.peak_demanded_wheel_momentum << " " << p.objective << "\n";
+    dat << p.values[axis] << " " << p.worst.peak_demanded_wheel_momentum << " " << p.objective
+        << " " << (p.captured_in_time ? 1 : 0) << "\n";
   }
   WriteFileAtomically((fs::path(dir) / "design_curve.dat").string(), dat.str());
+  std::string label = name;
+  for (char& c : label) c = c == '_' ? ' ' : c;
   std::ostringstream gp;
   gp << GnuplotPreamble("the design curve")
      << "set logscale x\nset key top right\nset output 'design_curve.png'\n"
-     << GnuplotTitle(title + ": worst-case peak wheel momentum against R_wheel")
-     << "set xlabel 'R_wheel (R~)'\nset ylabel 'worst-case peak demanded |h_w| [N m s]'\n"
-     << "plot 'design_curve.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#d7191c' title "
-        "'worst case', \\\n     '-' using 1:2 with points pt 9 ps 2 lc rgb 'black' title 'R*'\n"
-     << d.best_R_wheel << " " << d.best.worst.peak_demanded_wheel_momentum << "\ne\nset output\n";
+     << GnuplotTitle(title + ": worst-case peak wheel momentum against " + label)
+     << "set xlabel '" << label << " (others at the middle of their bounds)'\n"
+     << "set ylabel 'worst-case peak demanded |h_w| [N m s]'\n"
+     << "plot 'design_curve.dat' using 1:2 with lines lw 2 lc rgb '#d7191c' notitle, \\\n"
+        "     'design_curve.dat' using 1:($4 > 0 ? $2 : 1/0) with points pt 7 ps 1.5 lc rgb "
+        "'#d7191c' title 'every case captures in time', \\\n"
+        "     'design_curve.dat' using 1:($4 > 0 ? 1/0 : $2) with points pt 6 ps 1.5 lc rgb "
+        "'#d7191c' title 'some case misses the time limit', \\\n"
+        "     '-' using 1:2 with points pt 9 ps 2 lc rgb 'black' title 'best design'\n"
+     << d.best.values[axis] << " " << d.best.worst.peak_demanded_wheel_momentum
+     << "\ne\nset output\n";
   WriteFileAtomically((fs::path(dir) / "design_curve.gp").string(), gp.str());
   const std::string w = RunGnuplot(dir, "design_curve.gp");
   *warning += w;
@@ -186,43 +201,78 @@ Written WriteOutputs(const OutputTarget& target, const study::WorstCaseJob& job,
   return out;
 }
 
-Written WriteOutputs(const OutputTarget& target, const study::DesignJob&,
+Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
                      const search::DesignResult& d) {
-  // The history in design order: the curve's searches, then the polish's.
+  auto design_json = [&](const std::vector<double>& values) {
+    json j = json::object();
+    for (std::size_t i = 0; i < d.variables.size(); ++i) j[d.variables[i].name] = values[i];
+    return j;
+  };
+  // The history in design order: the curve's searches, the polish's, then the check's.
   std::vector<json> lines;
   long index = 0;
-  auto add_point = [&](const search::DesignPoint& p) {
-    for (const search::Evaluation& e : p.worst.search.history) {
+  auto add_history = [&](const std::vector<search::Evaluation>& history, const json& design) {
+    for (const search::Evaluation& e : history) {
       json j = e.ToJson();
       j["index"] = index++;
-      j["design"] = {{"R_wheel", p.R_wheel}, {"R_thrust", p.R_thrust}};
+      j["design"] = design;
       lines.push_back(j);
     }
   };
-  for (const search::DesignPoint& p : d.curve) add_point(p);
-  for (const search::DesignPoint& p : d.outer) add_point(p);
+  for (const search::DesignPoint& p : d.curve) add_history(p.worst.search.history, design_json(p.values));
+  for (const search::DesignPoint& p : d.outer) add_history(p.worst.search.history, design_json(p.values));
+  if (d.check) add_history(d.check->search.search.history, design_json(d.best.values));
   WriteLines(target.directory, lines);
 
-  auto point_json = [](const search::DesignPoint& p) {
-    return json{{"R_wheel", p.R_wheel},
-                {"R_thrust", p.R_thrust},
+  auto point_json = [&](const search::DesignPoint& p) {
+    return json{{"design", design_json(p.values)},
                 {"worst_peak_wheel_momentum", p.worst.peak_demanded_wheel_momentum},
                 {"objective", p.objective},
                 {"captured_in_time", p.captured_in_time},
+                {"cases", p.cases},
+                {"missed", p.missed},
                 {"evaluations", p.worst.evaluations},
-                {"worst_parameters", p.worst.parameters}};
+                {"worst_parameters", p.worst.parameters},
+                {"worst_diagnosis_reason", p.worst.worst.diagnosis_reason}};
   };
-  json curve = json::array(), outer = json::array();
+  json curve = json::array(), outer = json::array(), variables = json::array();
   for (const search::DesignPoint& p : d.curve) curve.push_back(point_json(p));
   for (const search::DesignPoint& p : d.outer) outer.push_back(point_json(p));
+  for (const search::DesignVariable& v : d.variables) {
+    variables.push_back({{"name", v.name}, {"min", v.min}, {"max", v.max}});
+  }
+  // The weights of the best design, to be given as control.sdre.Q_diagonal and R_diagonal.
+  scenario::CaseParameters at_best;
+  double attitude_scale = 1.0, translation_scale = 1.0;
+  for (std::size_t i = 0; i < d.variables.size(); ++i) {
+    at_best.values.push_back({d.variables[i].name, {d.best.values[i]}});
+    if (d.variables[i].name == "attitude_bandwidth_scale") attitude_scale = d.best.values[i];
+    if (d.variables[i].name == "translation_bandwidth_scale") translation_scale = d.best.values[i];
+  }
+  const scenario::SimulationSpec best_spec = scenario::ApplyCaseParameters(
+      job.simulation, at_best, job.assumed_misalignment_follows_true);
+  json weights = ControllerWeightsJson(best_spec.control);
+  weights["source"] = "design";  // the study's weights with the best scales: not the rule's
+  weights.erase("rule");
+  if (const auto& rule = job.simulation.control.auto_weights) {
+    weights["attitude_bandwidth_rad_s"] = rule->attitude_bandwidth * attitude_scale;
+    weights["translation_bandwidth_rad_s"] = rule->translation_bandwidth * translation_scale;
+  }
+  json worst = WorstJson(d.best.worst);
+  worst["found_by"] = d.check && d.check->counterexample ? "independent_check" : "search";
   Written out;
   json files{{"evaluations", kEvaluationsFile}, {"plot_data", "design_curve.dat"}};
   const std::string png = DesignCurve(target.directory, target.title, d, &out.warning);
   if (!png.empty()) files["design_curve"] = png;
-  out.result = json{{"best_R", {{"R_wheel", d.best_R_wheel}, {"R_thrust", d.best_R_thrust}}},
-                    {"worst", WorstJson(d.best.worst)},
+  out.result = json{{"variables", variables},
+                    {"best_design", design_json(d.best.values)},
+                    {"best_weights", weights},
+                    {"worst", worst},
                     {"objective", d.best.objective},
                     {"captured_in_time", d.best.captured_in_time},
+                    {"cases", d.best.cases},
+                    {"missed", d.best.missed},
+                    {"independent_check", d.check ? d.check->ToJson() : json(nullptr)},
                     {"stop_reason", d.stop_reason},
                     {"evaluations", d.simulations},
                     {"wall_time_s", d.wall_time},

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/weight_design.h"
 #include "core/constants.h"
 
 namespace tumbledock::scenario {
@@ -20,6 +21,10 @@ const std::vector<CaseParameterInfo>& CaseParameterCatalogue() {
        "k: I_D = diag(k·Izz, k·Izz, Izz) [-]"},
       {"misalignment_mm", ParameterShape::kScalar, kNonNegative, true, "|d_C| [mm]"},
       {"misalignment_direction", ParameterShape::kDirection, kAny, false, "direction of d_C in C"},
+      {"attitude_bandwidth_scale", ParameterShape::kScalar, kPositive, true,
+       "s_a: the attitude loop s_a times faster (Q_ω ÷ s_a², R̃ ÷ s_a⁴) [-]"},
+      {"translation_bandwidth_scale", ParameterShape::kScalar, kPositive, true,
+       "s_t: the translation loop s_t times faster (Q_v ÷ s_t², R_F ÷ s_t⁴) [-]"},
       {"R_wheel", ParameterShape::kScalar, kPositive, true, "R̃ of R = diag(R̃·I3, R_F·I3) [-]"},
       {"R_thrust", ParameterShape::kScalar, kPositive, true, "R_F of R = diag(R̃·I3, R_F·I3) [-]"},
       {"wheel_momentum_max_Nms", ParameterShape::kScalar, kPositive, false, "H_max [N·m·s]"},
@@ -123,6 +128,15 @@ SimulationSpec ApplyCaseParameters(const SimulationSpec& base,
     if (assumed_follows_true) {
       spec.control.sdre.assumed_thrust_offset_C = spec.plant.chaser.thrust_offset_C;
     }
+  }
+  // The scales act on the base weights (given or automatic); an R_wheel or R_thrust of the same
+  // case then sets its entries outright.
+  const std::optional<double> s_a = scalar("attitude_bandwidth_scale");
+  const std::optional<double> s_t = scalar("translation_bandwidth_scale");
+  if (s_a || s_t) {
+    require((!s_a || *s_a > 0) && (!s_t || *s_t > 0), "bandwidth scales must be > 0");
+    control::ScaleBandwidths(s_a.value_or(1.0), s_t.value_or(1.0), &spec.control.sdre.Q,
+                             &spec.control.sdre.R);
   }
   if (const std::optional<double> r = scalar("R_wheel")) {
     require(*r > 0, "R_wheel must be > 0");

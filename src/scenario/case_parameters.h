@@ -9,6 +9,9 @@
 ///   inertia_ratio            k: I_D = diag(k·Izz, k·Izz, Izz), Izz = the base I_D(z, z) [-]
 ///   misalignment_mm          |d_C| [mm] (direction kept, or misalignment_direction)
 ///   misalignment_direction   direction of d_C in C (unit)
+///   attitude_bandwidth_scale, translation_bandwidth_scale
+///                            the loops' bandwidths × s at unchanged damping
+///                            (control::ScaleBandwidths), on the base weights [-]
 ///   R_wheel, R_thrust        R̃ and R_F of R = diag(R̃·I3, R_F·I3) [-]
 ///   wheel_momentum_max_Nms   H_max [N·m·s]
 ///   initial_position_offset_m, initial_velocity_offset_m_s

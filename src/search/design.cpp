@@ -6,52 +6,85 @@
 namespace tumbledock::search {
 namespace {
 
-UncertainSet WithR(const UncertainSet& set, double R_wheel, double R_thrust) {
-  UncertainSet s = set;
-  s.Fix("R_wheel", {R_wheel});
-  s.Fix("R_thrust", {R_thrust});
-  return s;
+/// Cases of an inner search that did not capture within `limit` [s] (a runaway, a failure or an
+/// early stop never captures).
+long Misses(const std::vector<Evaluation>& history, double limit) {
+  long n = 0;
+  for (const Evaluation& e : history) {
+    const bool captured = e.detail.value("captured", false) && e.detail.contains("capture_time") &&
+                          e.detail["capture_time"].is_number() &&
+                          e.detail["capture_time"].get<double>() <= limit;
+    if (!captured) ++n;
+  }
+  return n;
 }
+
+double DesignObjective(const DesignPoint& p, double penalty) {
+  const double miss_fraction = p.cases > 0 ? static_cast<double>(p.missed) / p.cases : 1.0;
+  return p.worst.search.value + (p.missed > 0 ? penalty * (1.0 + miss_fraction) : 0.0);
+}
+
+double GeometricMiddle(const DesignVariable& v) { return std::sqrt(v.min * v.max); }
 
 }  // namespace
 
+UncertainSet SetAtDesign(const UncertainSet& set, const std::vector<DesignVariable>& variables,
+                         const std::vector<double>& values) {
+  UncertainSet s = set;
+  for (std::size_t i = 0; i < variables.size(); ++i) s.Fix(variables[i].name, {values[i]});
+  return s;
+}
+
 DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const UncertainSet& set,
-                            const search::DesignSpec& design, const WorstCaseSettings& inner,
+                            const DesignSpec& design, const WorstCaseSettings& inner,
                             std::uint64_t seed, int threads, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   DesignResult result;
+  result.variables = design.variables;
+  const std::vector<DesignVariable>& vars = design.variables;
   std::vector<double> last_worst;  // warm start of the next inner search
-  auto evaluate = [&](double R_wheel, double R_thrust) {
+  auto evaluate = [&](const std::vector<double>& values) {
     WorstCaseSettings s = inner;
-    s.optimiser.random_comparison = false;  // the design compares R, not search methods
+    s.optimiser.random_comparison = false;  // the design compares weights, not search methods
     if (!last_worst.empty()) s.warm_starts = {last_worst};
+    nlohmann::json tag = nlohmann::json::object();
+    for (std::size_t i = 0; i < vars.size(); ++i) tag[vars[i].name] = values[i];
     const Progress tagged = [&](const Evaluation& e) {
       if (!progress) return;
       Evaluation copy = e;
-      copy.detail["design"] = {{"R_wheel", R_wheel}, {"R_thrust", R_thrust}};
+      copy.detail["design"] = tag;
       progress(copy);
     };
     DesignPoint p;
-    p.R_wheel = R_wheel;
-    p.R_thrust = R_thrust;
+    p.values = values;
     // Common random numbers: every design point's inner search uses the same seed.
-    p.worst = FindWorstCase(base, WithR(set, R_wheel, R_thrust), s, seed, threads, tagged);
-    p.captured_in_time =
-        p.worst.worst.captured && p.worst.worst.capture_time <= design.capture_time_limit;
-    p.objective = p.worst.peak_demanded_wheel_momentum +
-                  (p.captured_in_time ? 0.0 : design.capture_penalty);
+    p.worst = FindWorstCase(base, SetAtDesign(set, vars, values), s, seed, threads, tagged);
+    p.cases = static_cast<long>(p.worst.search.history.size());
+    p.missed = Misses(p.worst.search.history, design.capture_time_limit);
+    p.captured_in_time = p.missed == 0;
+    p.objective = DesignObjective(p, design.capture_penalty);
     last_worst = p.worst.x;
     result.simulations += p.worst.evaluations;
     return p;
   };
-  const double lw0 = std::log10(design.R_wheel_min), lw1 = std::log10(design.R_wheel_max);
-  const double lf0 = std::log10(design.R_thrust_min), lf1 = std::log10(design.R_thrust_max);
-  const double R_thrust_mid = std::pow(10.0, 0.5 * (lf0 + lf1));
 
-  // (1) The design curve on a log grid of R̃.
+  std::vector<int> varied;  // indices into vars
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    if (vars[i].Varied()) varied.push_back(static_cast<int>(i));
+  }
+  std::vector<double> middle;
+  for (const DesignVariable& v : vars) middle.push_back(GeometricMiddle(v));
+
+  // (1) The design curve on a log grid of the first varied variable.
+  const int axis = varied.empty() ? -1 : varied.front();
   for (int i = 0; i < design.curve_points; ++i) {
-    const double t = design.curve_points == 1 ? 0.5 : static_cast<double>(i) / (design.curve_points - 1);
-    result.curve.push_back(evaluate(std::pow(10.0, lw0 + t * (lw1 - lw0)), R_thrust_mid));
+    std::vector<double> values = middle;
+    if (axis >= 0) {
+      const double t = design.curve_points == 1 ? 0.5 : static_cast<double>(i) / (design.curve_points - 1);
+      const double l0 = std::log10(vars[axis].min), l1 = std::log10(vars[axis].max);
+      values[axis] = std::pow(10.0, l0 + t * (l1 - l0));
+    }
+    result.curve.push_back(evaluate(values));
   }
   std::size_t best_curve = 0;
   for (std::size_t i = 1; i < result.curve.size(); ++i) {
@@ -59,31 +92,35 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
   }
   result.best = result.curve[best_curve];
 
-  // (2) Local polish over (log10 R̃[, log10 R_F]).
-  const bool vary_thrust = lf1 > lf0;
-  if (design.outer_evaluations > 0 && lw1 > lw0) {
+  // (2) Local polish over the log10 of every varied variable.
+  if (design.outer_evaluations > 0 && !varied.empty()) {
     Box box;
-    box.lower = {lw0};
-    box.upper = {lw1};
-    if (vary_thrust) {
-      box.lower.push_back(lf0);
-      box.upper.push_back(lf1);
+    Evaluation prior;
+    for (int i : varied) {
+      box.lower.push_back(std::log10(vars[i].min));
+      box.upper.push_back(std::log10(vars[i].max));
+      prior.x.push_back(std::log10(result.best.values[i]));
     }
+    prior.value = result.best.objective;
     last_worst = result.best.worst.x;
     const Objective outer = [&](const std::vector<double>& y) {
-      const double R_wheel = std::pow(10.0, y[0]);
-      const double R_thrust = vary_thrust ? std::pow(10.0, y[1]) : R_thrust_mid;
-      DesignPoint p = evaluate(R_wheel, R_thrust);
+      std::vector<double> values = middle;
       ObjectiveValue v;
+      v.detail = nlohmann::json::object();
+      for (std::size_t k = 0; k < varied.size(); ++k) {
+        values[varied[k]] = std::pow(10.0, y[k]);
+      }
+      for (std::size_t i = 0; i < vars.size(); ++i) v.detail[vars[i].name] = values[i];
+      DesignPoint p = evaluate(values);
       v.value = p.objective;
-      v.detail = {{"R_wheel", R_wheel}, {"R_thrust", R_thrust}};
       result.outer.push_back(std::move(p));
       return v;
     };
     OptimiseOptions o;
     o.settings = inner.optimiser;
     o.settings.max_evaluations = 0;  // the curve was the global phase
-    o.settings.local_algorithm = vary_thrust ? "BOBYQA" : "COBYLA";
+    o.settings.screening = 0;
+    o.settings.local_algorithm = varied.size() > 1 ? "BOBYQA" : "COBYLA";
     o.settings.local_starts = 1;
     o.settings.local_evaluations = design.outer_evaluations;
     o.settings.random_comparison = false;
@@ -91,10 +128,6 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
     o.seed = seed;
     o.threads = 1;  // one start: the inner searches keep the threads
     o.failure_value = 1e300;
-    Evaluation prior;
-    prior.x = {std::log10(result.best.R_wheel)};
-    if (vary_thrust) prior.x.push_back(std::log10(result.best.R_thrust));
-    prior.value = result.best.objective;
     o.prior = {prior};
     const OptimiseResult polished = Optimise(outer, box, o);
     result.stop_reason = polished.stop_reason;
@@ -104,8 +137,22 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
   } else {
     result.stop_reason = "design curve only (outer_evaluations = 0)";
   }
-  result.best_R_wheel = result.best.R_wheel;
-  result.best_R_thrust = result.best.R_thrust;
+
+  // (3) The independent check of the best design's worst case.
+  {
+    WorstCaseSettings s = inner;
+    s.optimiser.random_comparison = false;
+    const UncertainSet at_best = SetAtDesign(set, vars, result.best.values);
+    WorstCaseCheck check = CheckWorstCase(base, at_best, s, result.best.worst, seed, threads);
+    result.simulations += check.search.evaluations;
+    DesignPoint& b = result.best;
+    b.cases += static_cast<long>(check.search.search.history.size());
+    b.missed += Misses(check.search.search.history, design.capture_time_limit);
+    b.captured_in_time = b.missed == 0;
+    if (check.counterexample) b.worst = check.search;
+    b.objective = DesignObjective(b, design.capture_penalty);
+    result.check = std::move(check);
+  }
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -1,42 +1,56 @@
 #pragma once
-/// The `design` study: choose R = diag(R̃·I3, R_F·I3) to make the worst case least bad,
-///   min over (R̃, R_F) in bounds of  F(R) = max over the uncertain set of peak demanded |h_w|
-///                                         + penalty · [worst case not captured within T_lim],
-/// a min–max whose inner problem is FindWorstCase (envelope lifted, search/worst_case.h).
-/// Steps: (1) the design curve — the inner worst case on a log grid of R̃ (R_F at the geometric
-/// middle of its bounds), each inner search warm-started from the previous grid point's worst
-/// point; (2) a local polish of (log10 R̃, log10 R_F) from the best grid point (BOBYQA; COBYLA in
-/// 1-D), one start, so each inner search can be warm-started from the last worst point and still
-/// be deterministic. The inner searches use all threads (their polish starts run in parallel).
+/// The `design` study: choose the weight scales v (search/search_settings.h: the bandwidth scales
+/// s_a, s_t, or R̃, R_F outright) that make the worst case least bad,
+///   min over v in bounds of  F(v) = max over the uncertain set of peak demanded |h_w|
+///                                   + penalty · (1 + f_miss)·[f_miss > 0],
+/// with f_miss the fraction of the inner search's cases that do not capture within the time
+/// limit (the actuator limits act inside every run: a design is only as good as the loop it
+/// makes under them). So a design that lets any case miss ranks below every design that does
+/// not (for a penalty above their spread of peaks), and among those that miss, fewer is better.
+/// The inner problem is FindWorstCase (envelope lifted, search/worst_case.h).
+/// Steps: (1) the design curve — the inner worst case on a log grid of the first varied variable
+/// (the others at the geometric middle of their bounds), each inner search warm-started from the
+/// previous grid point's worst point; (2) a local polish of every varied variable (log10) from
+/// the best grid point (BOBYQA; COBYLA in 1-D), one start, so each inner search can be
+/// warm-started from the last worst point and still be deterministic; (3) the independent check
+/// of the best design's worst case (search/worst_case_check.h): a larger point it finds is
+/// reported, and its cases count towards the best design's capture constraint. The inner
+/// searches use all threads (their polish starts run in parallel).
 #include <functional>
 #include <vector>
 
 #include "search/worst_case.h"
+#include "search/worst_case_check.h"
 
 namespace tumbledock::search {
 
 struct DesignPoint {
-  double R_wheel = 0.0;   ///< R̃ [-]
-  double R_thrust = 0.0;  ///< R_F [-]
-  double objective = 0.0; ///< worst peak + penalty [N·m·s]
-  bool captured_in_time = false;  ///< the worst point captured within the time limit
+  std::vector<double> values;     ///< of DesignSpec::variables, in their order
+  double objective = 0.0;         ///< worst objective + penalty [N·m·s]
+  long cases = 0;                 ///< inner evaluations the capture constraint was taken over
+  long missed = 0;                ///< of them, not captured within the time limit
+  bool captured_in_time = false;  ///< missed == 0
   WorstCaseResult worst;
 };
 
 struct DesignResult {
-  double best_R_wheel = 0.0;
-  double best_R_thrust = 0.0;
-  DesignPoint best;
-  std::vector<DesignPoint> curve;   ///< the grid over R̃, in grid order
+  std::vector<DesignVariable> variables;  ///< the spec's, in order
+  DesignPoint best;                 ///< the best design (its worst: the checked one)
+  std::optional<WorstCaseCheck> check;   ///< of the best design's worst case
+  std::vector<DesignPoint> curve;   ///< the grid over the first varied variable, in grid order
   std::vector<DesignPoint> outer;   ///< the polish's design points, in evaluation order
-  long simulations = 0;             ///< every inner evaluation
+  long simulations = 0;             ///< every inner evaluation and the check's
   std::string stop_reason;          ///< of the outer polish
   double wall_time = 0.0;           ///< [s]
 };
 
-/// `progress` receives every inner evaluation with detail.design = {R_wheel, R_thrust}.
+/// The uncertain set with the design's values fixed (what each inner search runs over).
+UncertainSet SetAtDesign(const UncertainSet& set, const std::vector<DesignVariable>& variables,
+                         const std::vector<double>& values);
+
+/// `progress` receives every inner evaluation with detail.design = {name: value}.
 DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const UncertainSet& set,
-                            const search::DesignSpec& design, const WorstCaseSettings& inner,
+                            const DesignSpec& design, const WorstCaseSettings& inner,
                             std::uint64_t seed, int threads, const Progress& progress = {});
 
 }  // namespace tumbledock::search

@@ -38,6 +38,13 @@ long SearchBudget(const OptimiserSettings& o) {
   return o.screening + o.max_evaluations + (polish ? o.local_starts * o.local_evaluations : 0);
 }
 
+const DesignVariable* DesignSpec::Find(const std::string& name) const {
+  for (const DesignVariable& v : variables) {
+    if (v.name == name) return &v;
+  }
+  return nullptr;
+}
+
 bool SearchParameter::Searched() const { return fixed.empty(); }
 
 int SearchParameter::Dimensions() const {

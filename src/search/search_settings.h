@@ -73,14 +73,32 @@ inline constexpr long kMinSearchEvaluationsPerCoordinate = 4;
 /// inner-search measurement: 10·D was the smallest budget that found every counterexample).
 inline constexpr long kAdequateSearchEvaluationsPerCoordinate = 10;
 
-/// design: min over R̃ (and R_F) of the worst-case peak momentum, capture within a time limit.
+/// The weight scales a design may choose, in the order the design takes them (the first varied
+/// one is the design curve's axis): each a case parameter (scenario/case_parameters.h).
+inline constexpr const char* kDesignVariableNames[] = {
+    "attitude_bandwidth_scale", "translation_bandwidth_scale", "R_wheel", "R_thrust"};
+
+/// One weight scale of a design, searched in log10 over [min, max] (min = max: fixed).
+struct DesignVariable {
+  std::string name;  ///< one of kDesignVariableNames
+  double min = 1.0, max = 1.0;
+  bool Varied() const { return max > min; }
+};
+
+/// design: min over the weight scales of the worst-case peak momentum, subject to every
+/// evaluated case capturing within a time limit (search/design.h).
 struct DesignSpec {
-  double R_wheel_min = 10.0, R_wheel_max = 1000.0;    ///< R̃ bounds [-]
-  double R_thrust_min = 1.0, R_thrust_max = 1.0;      ///< R_F bounds [-] (equal: fixed)
+  /// In kDesignVariableNames order. Default: both bandwidth scales in [1/4, 4] (the weights of
+  /// the study, given or automatic, at s = 1).
+  std::vector<DesignVariable> variables;
   double capture_time_limit = 600.0;                  ///< [s]
-  double capture_penalty = 10.0;   ///< added to the objective when the worst case misses [N·m·s]
-  int curve_points = 5;            ///< worst case on a log grid of R̃ (the design curve)
-  long outer_evaluations = 8;      ///< BOBYQA polish of (log R̃, log R_F) after the curve
+  /// Objective of a design one of whose cases misses the time limit: worst peak +
+  /// penalty·(1 + the fraction of cases that miss) [N·m·s].
+  double capture_penalty = 10.0;
+  int curve_points = 5;            ///< worst case on a log grid of the first varied variable
+  long outer_evaluations = 8;      ///< polish of every varied variable (log10) after the curve
+  /// The variable of `name`, or nullptr.
+  const DesignVariable* Find(const std::string& name) const;
 };
 
 /// sizing: the smallest wheel (H_max, torque) whose worst case captures without saturation.

@@ -127,6 +127,49 @@ OptimiserSettings ReadOptimiser(StudyReader& r, const std::string& at, Optimiser
   return o;
 }
 
+/// The design's weight scales: those /search/design names, in kDesignVariableNames order; none
+/// named: both bandwidth scales over [1/4, 4], written into the resolved study.
+void ReadDesignVariables(StudyReader& r, const std::string& at, DesignSpec* d) {
+  constexpr double kDefaultScaleMin = 0.25, kDefaultScaleMax = 4.0;
+  for (const char* name : search::kDesignVariableNames) {
+    const std::string path = at + "/" + name;
+    if (!r.Has(path)) continue;
+    search::DesignVariable v;
+    v.name = name;
+    v.min = r.RequiredNumber(path + "/min", Bounds::Positive());
+    v.max = r.RequiredNumber(path + "/max", Bounds::Positive());
+    if (v.min > v.max) {
+      r.AddIssue(path + "/min",
+                 "lower bound " + Str(v.min) + " is above the upper bound " + Str(v.max));
+    }
+    d->variables.push_back(v);
+  }
+  // A bandwidth scale sets R̃ (R_F) through the loop's speed: choosing R_wheel (R_thrust) as well
+  // would overwrite what the scale chose.
+  for (const auto& [scale, weight] : {std::pair{"attitude_bandwidth_scale", "R_wheel"},
+                                      std::pair{"translation_bandwidth_scale", "R_thrust"}}) {
+    if (d->Find(scale) != nullptr && d->Find(weight) != nullptr) {
+      r.AddIssue(at + "/" + weight, std::string(scale) + " and " + weight + " would both choose " +
+                                        weight + ": give one of them");
+    }
+  }
+  if (d->variables.empty()) {
+    for (const char* name : {"attitude_bandwidth_scale", "translation_bandwidth_scale"}) {
+      d->variables.push_back({name, kDefaultScaleMin, kDefaultScaleMax});
+      r.resolved()[json::json_pointer(at + "/" + name)] = {{"min", kDefaultScaleMin},
+                                                           {"max", kDefaultScaleMax}};
+    }
+  }
+  bool varied = false, inverted = false;
+  for (const search::DesignVariable& v : d->variables) {
+    varied = varied || v.Varied();
+    inverted = inverted || v.min > v.max;
+  }
+  if (!varied && !inverted) {
+    r.AddIssue(at, "nothing to design: every weight scale given has min = max");
+  }
+}
+
 }  // namespace
 
 search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
@@ -201,18 +244,7 @@ search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
   if (kind == SearchKind::kDesign) {
     DesignSpec& d = spec.design;
     const std::string at = "/search/design";
-    d.R_wheel_min = r.Number(at + "/R_wheel/min", d.R_wheel_min, Bounds::Positive());
-    d.R_wheel_max = r.Number(at + "/R_wheel/max", d.R_wheel_max, Bounds::Positive());
-    if (d.R_wheel_min > d.R_wheel_max) {
-      r.AddIssue(at + "/R_wheel/min", "lower bound " + Str(d.R_wheel_min) +
-                                          " is above the upper bound " + Str(d.R_wheel_max));
-    }
-    d.R_thrust_min = r.Number(at + "/R_thrust/min", d.R_thrust_min, Bounds::Positive());
-    d.R_thrust_max = r.Number(at + "/R_thrust/max", d.R_thrust_max, Bounds::Positive());
-    if (d.R_thrust_min > d.R_thrust_max) {
-      r.AddIssue(at + "/R_thrust/min", "lower bound " + Str(d.R_thrust_min) +
-                                           " is above the upper bound " + Str(d.R_thrust_max));
-    }
+    ReadDesignVariables(r, at, &d);
     d.capture_time_limit = r.Number(at + "/capture_time_limit_s", d.capture_time_limit,
                                     Bounds::Positive());
     d.capture_penalty = r.Number(at + "/capture_penalty_Nms", d.capture_penalty,
@@ -221,10 +253,10 @@ search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
                                                 Bounds{1.0, std::nullopt, 1000.0}));
     d.outer_evaluations = r.Integer(at + "/outer_evaluations", d.outer_evaluations,
                                     Bounds{0.0, std::nullopt, 1.0e5});
-    for (const char* n : {"R_wheel", "R_thrust"}) {
-      if (spec.uncertain.Find(n) != nullptr) {
-        r.AddIssue(std::string("/search/uncertain/") + n,
-                   "the design chooses R: it cannot also be uncertain");
+    for (const search::DesignVariable& v : d.variables) {
+      if (spec.uncertain.Find(v.name) != nullptr) {
+        r.AddIssue("/search/uncertain/" + v.name,
+                   "the design chooses " + v.name + ": it cannot also be uncertain");
       }
     }
   } else if (r.Has("/search/design")) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -60,23 +61,21 @@ TEST(WeightDesign, NominalScenarioLandsNearThePapersBandwidths) {
   EXPECT_NEAR(d.holding_thrust, 6.46, 0.01);
 }
 
-// Poles of the SDRE loop at the capture state of a debris at rest: both channels are then double
-// integrators up to the orbital terms (n ≈ 1e-3 rad/s, against ω_t ≈ 0.03 rad/s), so the 6
-// attitude poles must have |λ| = ω_a and the 6 translation poles |λ| = ω_t, each with damping ζ.
-TEST(WeightDesign, WeightsRealiseTheirBandwidthsInTheSdreLoop) {
-  WeightDesignInputs in = NominalInputs();
-  in.w_DI_D.setZero();
-  in.chaser_inertia_C = Vector3d(2.2, 3.0, 4.5);  // per-axis R̃ must give one ω_a on every axis
-  in.initial_rate_error = 0.2;
-  const WeightDesign d = DesignWeights(in);
-  ASSERT_GT(d.attitude_bandwidth, 2.0 * d.translation_bandwidth);
+struct Pole {
+  double magnitude;  // |λ| [rad/s]
+  double damping;    // −Re λ / |λ|
+};
 
+// Poles of the SDRE loop with weights (Q, R) at the capture state of a debris at rest, by
+// magnitude: A − B·K from the controller's own Riccati solve, eigenvalues by Eigen.
+std::vector<Pole> PolesAtCapture(const Matrix12d& Q, const Matrix6d& R, const Vector3d& inertia_C,
+                                 double* orbital_rate) {
   dynamics::PlantModel model = test_support::NominalPlantModel();
-  model.chaser.inertia_C = in.chaser_inertia_C.asDiagonal();
+  model.chaser.inertia_C = inertia_C.asDiagonal();
   const dynamics::Plant plant(model);
   control::SdreSettings settings = control::DefaultSdreSettings(model);
-  settings.Q = d.Q;
-  settings.R = d.R;
+  settings.Q = Q;
+  settings.R = R;
   const control::SdreController controller(model, settings);
   dynamics::PlantState reference = test_support::NominalInitialState(plant);
   reference.w_DI_D.setZero();
@@ -84,32 +83,85 @@ TEST(WeightDesign, WeightsRealiseTheirBandwidthsInTheSdreLoop) {
       plant.orbit().StateAt(0.0), Vector12d::Zero(), reference, model.chaser.grip_C,
       model.debris.grip_D);
   const control::ControlStep step = controller.Compute(0.0, at_capture);
-  ASSERT_TRUE(step.gain_valid);
+  EXPECT_TRUE(step.gain_valid);
   const control::SdcModel sdc = controller.Factorise(0.0, at_capture);
   const Matrix12d closed = sdc.A - controller.DesignInputMatrix(sdc) * step.gain;
   const Eigen::EigenSolver<Matrix12d> eig(closed);
-  std::vector<double> magnitude, damping;
+  std::vector<Pole> poles;
   for (int i = 0; i < 12; ++i) {
     const std::complex<double> l = eig.eigenvalues()(i);
-    magnitude.push_back(std::abs(l));
-    damping.push_back(-l.real() / std::abs(l));
+    poles.push_back({std::abs(l), -l.real() / std::abs(l)});
   }
-  std::vector<int> order(12);
-  for (int i = 0; i < 12; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return magnitude[a] < magnitude[b]; });
+  std::sort(poles.begin(), poles.end(),
+            [](const Pole& a, const Pole& b) { return a.magnitude < b.magnitude; });
+  *orbital_rate = plant.orbit().StateAt(0.0).anomaly_rate;
+  return poles;
+}
+
+// Both channels are double integrators at this state up to the orbital terms (n ≈ 1e-3 rad/s,
+// against ω_t ≈ 0.03 rad/s), so the 6 attitude poles must have |λ| = ω_a and the 6 translation
+// poles |λ| = ω_t, each with damping ζ.
+TEST(WeightDesign, WeightsRealiseTheirBandwidthsInTheSdreLoop) {
+  WeightDesignInputs in = NominalInputs();
+  in.w_DI_D.setZero();
+  in.chaser_inertia_C = Vector3d(2.2, 3.0, 4.5);  // per-axis R̃ must give one ω_a on every axis
+  in.initial_rate_error = 0.2;
+  const WeightDesign d = DesignWeights(in);
+  ASSERT_GT(d.attitude_bandwidth, 2.0 * d.translation_bandwidth);
+  double n = 0.0;
+  const std::vector<Pole> poles = PolesAtCapture(d.Q, d.R, in.chaser_inertia_C, &n);
   // The attitude poles: 2 % on |λ| and 0.03 on ζ (what is not a double integrator at this state
   // is the orbital rate's share in the rates, n/ω_a ≈ 1 %). The translation poles: the Coriolis
   // term of the rotating O frame splits the in-plane pair to ω_t ± n (n = 1.04e-3 rad/s, 3.5 % of
   // ω_t), so |λ| is held to n·1.1 + 0.5 % of ω_t around the design.
-  const double n = plant.orbit().StateAt(0.0).anomaly_rate;
   for (int j = 0; j < 6; ++j) {
     SCOPED_TRACE(j);
-    EXPECT_NEAR(magnitude[order[j]], d.translation_bandwidth,
+    EXPECT_NEAR(poles[j].magnitude, d.translation_bandwidth,
                 1.1 * n + 0.005 * d.translation_bandwidth);
-    EXPECT_NEAR(damping[order[j]], d.damping, 0.03);
-    EXPECT_NEAR(magnitude[order[6 + j]], d.attitude_bandwidth, 0.02 * d.attitude_bandwidth);
-    EXPECT_NEAR(damping[order[6 + j]], d.damping, 0.03);
+    EXPECT_NEAR(poles[j].damping, d.damping, 0.03);
+    EXPECT_NEAR(poles[6 + j].magnitude, d.attitude_bandwidth, 0.02 * d.attitude_bandwidth);
+    EXPECT_NEAR(poles[6 + j].damping, d.damping, 0.03);
   }
+}
+
+// The design kind's bandwidth scales on weights the rule did not make (the paper's Q = I12,
+// R = diag(150·I3, 100·I3)): attitude twice as fast, translation half as fast, damping kept. The
+// attitude poles (the 6 largest, well apart from the translation's after scaling) must move by
+// the factor to the same 2 % / 0.03 as above; the translation poles to the orbital split.
+TEST(WeightDesign, BandwidthScalesSpeedEachLoopByTheirFactorAtItsDamping) {
+  const Vector3d inertia(2.2, 3.0, 4.5);
+  Matrix12d Q = Matrix12d::Identity();
+  Vector6d r;
+  r << 150, 150, 150, 100, 100, 100;
+  Matrix6d R = r.asDiagonal();
+  double n = 0.0;
+  const std::vector<Pole> before = PolesAtCapture(Q, R, inertia, &n);
+  const double s_a = 2.0, s_t = 0.5;
+  control::ScaleBandwidths(s_a, s_t, &Q, &R);
+  EXPECT_DOUBLE_EQ(Q(control::kStateW, control::kStateW), 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(Q(control::kStateV, control::kStateV), 4.0);
+  EXPECT_DOUBLE_EQ(Q(control::kStateQ, control::kStateQ), 1.0);
+  EXPECT_DOUBLE_EQ(R(control::kInputTorque, control::kInputTorque), 150.0 / 16.0);
+  EXPECT_DOUBLE_EQ(R(control::kInputForce, control::kInputForce), 100.0 * 16.0);
+  const std::vector<Pole> after = PolesAtCapture(Q, R, inertia, &n);
+  // Before scaling the paper's attitude poles are the 6 largest too (≈ 0.1 against ≈ 0.045).
+  ASSERT_GT(before[6].magnitude, before[5].magnitude * 1.2);
+  for (int j = 0; j < 6; ++j) {
+    SCOPED_TRACE(j);
+    EXPECT_NEAR(after[6 + j].magnitude, s_a * before[6 + j].magnitude,
+                0.02 * s_a * before[6 + j].magnitude);
+    EXPECT_NEAR(after[6 + j].damping, before[6 + j].damping, 0.03);
+    EXPECT_NEAR(after[j].magnitude, s_t * before[j].magnitude, 2.2 * n);
+  }
+}
+
+TEST(WeightDesign, ABandwidthScaleMustBePositive) {
+  Matrix12d Q = Matrix12d::Identity();
+  Matrix6d R = Matrix6d::Identity();
+  EXPECT_THROW(control::ScaleBandwidths(0.0, 1.0, &Q, &R), std::invalid_argument);
+  EXPECT_THROW(control::ScaleBandwidths(1.0, -2.0, &Q, &R), std::invalid_argument);
+  EXPECT_THROW(control::ScaleBandwidths(std::nan(""), 1.0, &Q, &R), std::invalid_argument);
+  EXPECT_EQ(Q, Matrix12d::Identity());
 }
 
 TEST(WeightDesign, TheTimeLimitSetsTheFloorOfASlowDebris) {
