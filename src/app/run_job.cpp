@@ -67,7 +67,16 @@ std::string Summary(const study::DesignJob&, const search::DesignResult& d, cons
     o << d.best.missed << " of " << d.best.cases << " cases MISS the time limit";
   }
   o << "; independent check: "
-    << (d.check && d.check->counterexample ? "found a worse point, reported" : "no worse point")
+    << (d.check && d.check->counterexample ? "found a worse point, reported" : "no worse point");
+  if (d.baseline) {
+    o << "; the study's own weights: worst-case peak "
+      << d.baseline->worst.peak_demanded_wheel_momentum << " N·m·s, "
+      << (d.baseline->captured_in_time
+              ? std::string("every case captures")
+              : std::to_string(d.baseline->missed) + " of " +
+                    std::to_string(d.baseline->cases) + " cases miss");
+  }
+  o
     << "; " << d.simulations << " simulations in " << d.wall_time << " s";
   return o.str();
 }

@@ -222,6 +222,12 @@ Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
   for (const search::DesignPoint& p : d.curve) add_history(p.worst.search.history, design_json(p.values));
   for (const search::DesignPoint& p : d.outer) add_history(p.worst.search.history, design_json(p.values));
   if (d.check) add_history(d.check->search.search.history, design_json(d.best.values));
+  if (d.baseline) {
+    json own = design_json(d.baseline->values);
+    own["baseline"] = true;
+    add_history(d.baseline->worst.search.history, own);
+    if (d.baseline_check) add_history(d.baseline_check->search.search.history, own);
+  }
   WriteLines(target.directory, lines);
 
   auto point_json = [&](const search::DesignPoint& p) {
@@ -258,6 +264,13 @@ Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
     weights["attitude_bandwidth_rad_s"] = rule->attitude_bandwidth * attitude_scale;
     weights["translation_bandwidth_rad_s"] = rule->translation_bandwidth * translation_scale;
   }
+  // The study's own weights, searched and checked alike: what the design gains.
+  json baseline = nullptr;
+  if (d.baseline) {
+    baseline = point_json(*d.baseline);
+    baseline["independent_check"] = d.baseline_check ? d.baseline_check->ToJson() : json(nullptr);
+    baseline["worst"] = WorstJson(d.baseline->worst);
+  }
   json worst = WorstJson(d.best.worst);
   worst["found_by"] = d.check && d.check->counterexample ? "independent_check" : "search";
   Written out;
@@ -273,6 +286,7 @@ Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
                     {"cases", d.best.cases},
                     {"missed", d.best.missed},
                     {"independent_check", d.check ? d.check->ToJson() : json(nullptr)},
+                    {"baseline", baseline},
                     {"stop_reason", d.stop_reason},
                     {"evaluations", d.simulations},
                     {"wall_time_s", d.wall_time},

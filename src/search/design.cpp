@@ -43,7 +43,8 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
   result.variables = design.variables;
   const std::vector<DesignVariable>& vars = design.variables;
   std::vector<double> last_worst;  // warm start of the next inner search
-  auto evaluate = [&](const std::vector<double>& values) {
+  // `apply` false: the study's own weights (the baseline), `values` only describing them.
+  auto evaluate = [&](const std::vector<double>& values, bool apply = true) {
     WorstCaseSettings s = inner;
     s.optimiser.random_comparison = false;  // the design compares weights, not search methods
     if (!last_worst.empty()) s.warm_starts = {last_worst};
@@ -58,7 +59,8 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
     DesignPoint p;
     p.values = values;
     // Common random numbers: every design point's inner search uses the same seed.
-    p.worst = FindWorstCase(base, SetAtDesign(set, vars, values), s, seed, threads, tagged);
+    p.worst = FindWorstCase(base, apply ? SetAtDesign(set, vars, values) : set, s, seed, threads,
+                            tagged);
     p.cases = static_cast<long>(p.worst.search.history.size());
     p.missed = Misses(p.worst.search.history, design.capture_time_limit);
     p.captured_in_time = p.missed == 0;
@@ -138,21 +140,30 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
     result.stop_reason = "design curve only (outer_evaluations = 0)";
   }
 
-  // (3) The independent check of the best design's worst case.
-  {
+  // (3) The independent check of a design's worst case; its cases count towards the constraint.
+  auto check = [&](DesignPoint* p, const UncertainSet& at) {
     WorstCaseSettings s = inner;
     s.optimiser.random_comparison = false;
-    const UncertainSet at_best = SetAtDesign(set, vars, result.best.values);
-    WorstCaseCheck check = CheckWorstCase(base, at_best, s, result.best.worst, seed, threads);
-    result.simulations += check.search.evaluations;
-    DesignPoint& b = result.best;
-    b.cases += static_cast<long>(check.search.search.history.size());
-    b.missed += Misses(check.search.search.history, design.capture_time_limit);
-    b.captured_in_time = b.missed == 0;
-    if (check.counterexample) b.worst = check.search;
-    b.objective = DesignObjective(b, design.capture_penalty);
-    result.check = std::move(check);
+    WorstCaseCheck c = CheckWorstCase(base, at, s, p->worst, seed, threads);
+    result.simulations += c.search.evaluations;
+    p->cases += static_cast<long>(c.search.search.history.size());
+    p->missed += Misses(c.search.search.history, design.capture_time_limit);
+    p->captured_in_time = p->missed == 0;
+    if (c.counterexample) p->worst = c.search;
+    p->objective = DesignObjective(*p, design.capture_penalty);
+    return c;
+  };
+  result.check = check(&result.best, SetAtDesign(set, vars, result.best.values));
+
+  // (4) The baseline: the study's own weights, searched and checked the same way, so that the
+  // design's gain is measured against what the study would fly without it.
+  std::vector<double> own;
+  for (const DesignVariable& v : vars) {
+    const Matrix6d& R = base.control.sdre.R;
+    own.push_back(v.name == "R_wheel" ? R(0, 0) : v.name == "R_thrust" ? R(3, 3) : 1.0);
   }
+  result.baseline = evaluate(own, false);
+  result.baseline_check = check(&*result.baseline, set);
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -14,9 +14,11 @@
 /// the best grid point (BOBYQA; COBYLA in 1-D), one start, so each inner search can be
 /// warm-started from the last worst point and still be deterministic; (3) the independent check
 /// of the best design's worst case (search/worst_case_check.h): a larger point it finds is
-/// reported, and its cases count towards the best design's capture constraint. The inner
+/// reported, and its cases count towards the best design's capture constraint; (4) the baseline,
+/// the study's own weights, searched and checked the same way (the design's gain). The inner
 /// searches use all threads (their polish starts run in parallel).
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "search/worst_case.h"
@@ -37,6 +39,10 @@ struct DesignResult {
   std::vector<DesignVariable> variables;  ///< the spec's, in order
   DesignPoint best;                 ///< the best design (its worst: the checked one)
   std::optional<WorstCaseCheck> check;   ///< of the best design's worst case
+  /// The study's own weights (scales 1, R̃ and R_F as given), searched and checked as the best
+  /// design was; `values` describe them (R̃, R_F of the first axis).
+  std::optional<DesignPoint> baseline;
+  std::optional<WorstCaseCheck> baseline_check;
   std::vector<DesignPoint> curve;   ///< the grid over the first varied variable, in grid order
   std::vector<DesignPoint> outer;   ///< the polish's design points, in evaluation order
   long simulations = 0;             ///< every inner evaluation and the check's

@@ -91,9 +91,10 @@ struct DesignSpec {
   /// In kDesignVariableNames order. Default: both bandwidth scales in [1/4, 4] (the weights of
   /// the study, given or automatic, at s = 1).
   std::vector<DesignVariable> variables;
-  double capture_time_limit = 600.0;                  ///< [s]
+  double capture_time_limit = 600.0;  ///< [s] (the study reader's default: the run's limit)
   /// Objective of a design one of whose cases misses the time limit: worst peak +
-  /// penalty·(1 + the fraction of cases that miss) [N·m·s].
+  /// penalty·(1 + the fraction of cases that miss) [N·m·s] (the reader's default: H_max, else
+  /// this).
   double capture_penalty = 10.0;
   int curve_points = 5;            ///< worst case on a log grid of the first varied variable
   long outer_evaluations = 8;      ///< polish of every varied variable (log10) after the curve

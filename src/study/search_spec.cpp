@@ -172,7 +172,8 @@ void ReadDesignVariables(StudyReader& r, const std::string& at, DesignSpec* d) {
 
 }  // namespace
 
-search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
+search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind,
+                                  const scenario::SimulationSpec& simulation) {
   SearchSpec spec;
   if (!r.Has("/search")) {
     r.AddIssue("/search", "a search study needs a search section (uncertain set, optimiser)");
@@ -245,10 +246,17 @@ search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind) {
     DesignSpec& d = spec.design;
     const std::string at = "/search/design";
     ReadDesignVariables(r, at, &d);
-    d.capture_time_limit = r.Number(at + "/capture_time_limit_s", d.capture_time_limit,
+    // Defaults that follow the scenario: the run's time limit, and a miss costing a whole wheel.
+    d.capture_time_limit = r.Number(at + "/capture_time_limit_s", simulation.settings.duration,
                                     Bounds::Positive());
-    d.capture_penalty = r.Number(at + "/capture_penalty_Nms", d.capture_penalty,
+    d.capture_penalty = r.Number(at + "/capture_penalty_Nms",
+                                 simulation.plant.limits.wheel_momentum.value_or(d.capture_penalty),
                                  Bounds::NonNegative());
+    if (d.capture_time_limit > simulation.settings.duration) {
+      r.AddIssue(at + "/capture_time_limit_s",
+                 "above the simulation's time limit " + Str(simulation.settings.duration) +
+                     " s: no run lasts that long");
+    }
     d.curve_points = static_cast<int>(r.Integer(at + "/curve_points", d.curve_points,
                                                 Bounds{1.0, std::nullopt, 1000.0}));
     d.outer_evaluations = r.Integer(at + "/outer_evaluations", d.outer_evaluations,

@@ -54,14 +54,15 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   if (study.kind == StudyKind::kFeasibility) {
     // Its worst-case, sizing and boundary parts share the search section (read as sizing's, the
     // superset: uncertain set, optimiser and sizing settings).
-    if (reader.Has("/search")) study.search = ReadSearchSpec(reader, SearchKind::kSizing);
+    if (reader.Has("/search")) study.search = ReadSearchSpec(reader, SearchKind::kSizing, study.simulation);
   } else if (study.IsSearch() || study.kind == StudyKind::kBoundary) {
     // A boundary study's search section is its inner worst-case search.
     study.search = ReadSearchSpec(reader, study.kind == StudyKind::kWorstCase ||
                                                   study.kind == StudyKind::kBoundary
                                               ? SearchKind::kWorstCase
                                           : study.kind == StudyKind::kDesign  ? SearchKind::kDesign
-                                                                              : SearchKind::kSizing);
+                                                                              : SearchKind::kSizing,
+                                  study.simulation);
   } else if (reader.Has("/search")) {
     reader.AddIssue("/search", "only meaningful for kinds worstcase, design and sizing");
   }

@@ -25,6 +25,12 @@ const std::map<std::string, std::string> kDerived = {
     {"/name", "the file name's stem"},
     {"/control/sdre/assumed_misalignment", "the true misalignment /chaser/misalignment"},
     {"/feasibility/requirements/capture_time_max_s", "the simulation's duration"},
+    {"/search/design/capture_time_limit_s", "the simulation's duration"},
+    {"/search/design/capture_penalty_Nms", "H_max (10 without one)"},
+    {"/search/design/attitude_bandwidth_scale/min", "[1/4, 4] when no design variable is given"},
+    {"/search/design/attitude_bandwidth_scale/max", "[1/4, 4] when no design variable is given"},
+    {"/search/design/translation_bandwidth_scale/min", "[1/4, 4] when no design variable is given"},
+    {"/search/design/translation_bandwidth_scale/max", "[1/4, 4] when no design variable is given"},
     {"/boundary/verification/min_spin_deg_s", "spin tolerance / (outside_factor − 1)"},
     {"/boundary/verification/independent/samples", "16 per searched coordinate"},
     {"/boundary/verification/independent/polish_evaluations", "10 per searched coordinate"},
@@ -32,7 +38,7 @@ const std::map<std::string, std::string> kDerived = {
 
 /// The defaults checked today: deleting a "default" keyword (or the walk below missing some)
 /// fails; adding one raises the count and should raise this floor with it.
-constexpr std::size_t kMinDefaultsChecked = 107;
+constexpr std::size_t kMinDefaultsChecked = 103;  // 107 until the design's R bounds became optional
 
 /// A "default" of the schema at a document pointer in which "*" matches any key (a coordinate,
 /// a campaign parameter). An object default also states each member's default.
