@@ -110,12 +110,14 @@ std::string DesignCurve(const std::string& dir, const std::string& title,
      << "set logscale x\nset key top right\nset output 'design_curve.png'\n"
      << GnuplotTitle(title + ": worst-case peak wheel momentum against " + label)
      << "set xlabel '" << label << " (others at the middle of their bounds)'\n"
-     << "set ylabel 'worst-case peak demanded |h_w| [N m s]'\n"
+     << "set ylabel 'worst-case peak demanded |h_w|, objective [N m s]'\n"
      << "plot 'design_curve.dat' using 1:2 with lines lw 2 lc rgb '#d7191c' notitle, \\\n"
         "     'design_curve.dat' using 1:($4 > 0 ? $2 : 1/0) with points pt 7 ps 1.5 lc rgb "
         "'#d7191c' title 'every case captures in time', \\\n"
         "     'design_curve.dat' using 1:($4 > 0 ? 1/0 : $2) with points pt 6 ps 1.5 lc rgb "
         "'#d7191c' title 'some case misses the time limit', \\\n"
+        "     'design_curve.dat' using 1:3 with linespoints dt 2 pt 2 lc rgb '#2b83ba' title "
+        "'objective: worst (a runaway ranked by time) + miss penalty', \\\n"
         "     '-' using 1:2 with points pt 9 ps 2 lc rgb 'black' title 'best design'\n"
      << d.best.values[axis] << " " << d.best.worst.peak_demanded_wheel_momentum
      << "\ne\nset output\n";
