@@ -107,7 +107,7 @@ std::string DesignCurve(const std::string& dir, const std::string& title,
   for (char& c : label) c = c == '_' ? ' ' : c;
   std::ostringstream gp;
   gp << GnuplotPreamble("the design curve")
-     << "set logscale x\nset key top right\nset output 'design_curve.png'\n"
+     << "set logscale x\nset key center right box opaque\nset output 'design_curve.png'\n"
      << GnuplotTitle(title + ": worst-case peak wheel momentum against " + label)
      << "set xlabel '" << label << " (others at the middle of their bounds)'\n"
      << "set ylabel 'worst-case peak demanded |h_w|, objective [N m s]'\n"
