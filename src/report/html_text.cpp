@@ -42,7 +42,7 @@ std::string UnitOf(const std::string& key, const json& units) {
   };
   // Longest suffixes first so that _m_s is not read as _s.
   static const Suffix kSuffixes[] = {
-      {"_deg_s", "deg/s"}, {"_m_s", "m/s"}, {"_Nms", "N·m·s"}, {"_Nm", "N·m"}, {"_kg_m2", "kg·m²"},
+      {"_deg_s", "deg/s"}, {"_rad_s", "rad/s"}, {"_m_s", "m/s"}, {"_Nms", "N·m·s"}, {"_Nm", "N·m"}, {"_kg_m2", "kg·m²"},
       {"_deg", "deg"},     {"_mm", "mm"},   {"_kg", "kg"},     {"_N", "N"},    {"_s", "s"},
       {"_m", "m"},         {"_hz", "Hz"}};
   for (const Suffix& s : kSuffixes) {

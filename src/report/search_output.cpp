@@ -269,9 +269,14 @@ Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
   // The study's own weights, searched and checked alike: what the design gains.
   json baseline = nullptr;
   if (d.baseline) {
-    baseline = point_json(*d.baseline);
-    baseline["independent_check"] = d.baseline_check ? d.baseline_check->ToJson() : json(nullptr);
-    baseline["worst"] = WorstJson(d.baseline->worst);
+    baseline = point_json(*d.baseline);  // its worst point: worst_parameters (the checked one)
+    if (d.baseline_check) {
+      baseline["independent_check"] = {
+          {"evaluations", d.baseline_check->search.evaluations},
+          {"objective", d.baseline_check->search.search.value},
+          {"checked_objective", d.baseline_check->found_objective},
+          {"counterexample", d.baseline_check->counterexample}};
+    }
   }
   json worst = WorstJson(d.best.worst);
   worst["found_by"] = d.check && d.check->counterexample ? "independent_check" : "search";
