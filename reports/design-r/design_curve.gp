@@ -2,13 +2,16 @@
 set terminal pngcairo size 1000,600 enhanced font 'DejaVu Sans,11'
 set grid
 set logscale x
-set key top right
+set key center right box opaque
 set output 'design_curve.png'
-set title 'design-r: worst-case peak wheel momentum against R_wheel' noenhanced
-set xlabel 'R_wheel (R~)'
-set ylabel 'worst-case peak demanded |h_w| [N m s]'
-plot 'design_curve.dat' using 1:2 with linespoints lw 2 pt 7 lc rgb '#d7191c' title 'worst case', \
-     '-' using 1:2 with points pt 9 ps 2 lc rgb 'black' title 'R*'
-30 10
+set title 'design-r: worst-case peak wheel momentum against R wheel' noenhanced
+set xlabel 'R wheel (others at the middle of their bounds)'
+set ylabel 'worst-case peak demanded |h_w|, objective [N m s]'
+plot 'design_curve.dat' using 1:2 with lines lw 2 lc rgb '#d7191c' notitle, \
+     'design_curve.dat' using 1:($4 > 0 ? $2 : 1/0) with points pt 7 ps 1.5 lc rgb '#d7191c' title 'every case captures in time', \
+     'design_curve.dat' using 1:($4 > 0 ? 1/0 : $2) with points pt 6 ps 1.5 lc rgb '#d7191c' title 'some case misses the time limit', \
+     'design_curve.dat' using 1:3 with linespoints dt 2 pt 2 lc rgb '#2b83ba' title 'objective: worst (a runaway ranked by time) + miss penalty', \
+     '-' using 1:2 with points pt 9 ps 2 lc rgb 'black' title 'best design'
+81.0221 10
 e
 set output
