@@ -61,7 +61,7 @@ std::string Summary(const study::DesignJob&, const search::DesignResult& d, cons
     o << (i > 0 ? ", " : "") << d.variables[i].name << " " << d.best.values[i];
   }
   o << "): worst-case peak " << d.best.worst.peak_demanded_wheel_momentum << " N·m·s, ";
-  if (d.best.captured_in_time) {
+  if (d.best.CapturedInTime()) {
     o << "all " << d.best.cases << " cases capture within the time limit";
   } else {
     o << d.best.missed << " of " << d.best.cases << " cases MISS the time limit";
@@ -71,7 +71,7 @@ std::string Summary(const study::DesignJob&, const search::DesignResult& d, cons
   if (d.baseline) {
     o << "; the study's own weights: worst-case peak "
       << d.baseline->worst.peak_demanded_wheel_momentum << " N·m·s, "
-      << (d.baseline->captured_in_time
+      << (d.baseline->CapturedInTime()
               ? std::string("every case captures")
               : std::to_string(d.baseline->missed) + " of " +
                     std::to_string(d.baseline->cases) + " cases miss");

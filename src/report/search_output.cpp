@@ -100,7 +100,7 @@ std::string DesignCurve(const std::string& dir, const std::string& title,
   dat << "# " << name << " worst_peak_Nms objective_Nms captured_in_time\n";
   for (const search::DesignPoint& p : d.curve) {
     dat << p.values[axis] << " " << p.worst.peak_demanded_wheel_momentum << " " << p.objective
-        << " " << (p.captured_in_time ? 1 : 0) << "\n";
+        << " " << (p.CapturedInTime() ? 1 : 0) << "\n";
   }
   WriteFileAtomically((fs::path(dir) / "design_curve.dat").string(), dat.str());
   std::string label = name;
@@ -206,9 +206,7 @@ Written WriteOutputs(const OutputTarget& target, const study::WorstCaseJob& job,
 Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
                      const search::DesignResult& d) {
   auto design_json = [&](const std::vector<double>& values) {
-    json j = json::object();
-    for (std::size_t i = 0; i < d.variables.size(); ++i) j[d.variables[i].name] = values[i];
-    return j;
+    return search::DesignValuesJson(d.variables, values);
   };
   // The history in design order: the curve's searches, the polish's, then the check's.
   std::vector<json> lines;
@@ -236,7 +234,7 @@ Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
     return json{{"design", design_json(p.values)},
                 {"worst_peak_wheel_momentum", p.worst.peak_demanded_wheel_momentum},
                 {"objective", p.objective},
-                {"captured_in_time", p.captured_in_time},
+                {"captured_in_time", p.CapturedInTime()},
                 {"cases", p.cases},
                 {"missed", p.missed},
                 {"evaluations", p.worst.evaluations},
@@ -250,21 +248,18 @@ Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
     variables.push_back({{"name", v.name}, {"min", v.min}, {"max", v.max}});
   }
   // The weights of the best design, to be given as control.sdre.Q_diagonal and R_diagonal.
-  scenario::CaseParameters at_best;
-  double attitude_scale = 1.0, translation_scale = 1.0;
-  for (std::size_t i = 0; i < d.variables.size(); ++i) {
-    at_best.values.push_back({d.variables[i].name, {d.best.values[i]}});
-    if (d.variables[i].name == "attitude_bandwidth_scale") attitude_scale = d.best.values[i];
-    if (d.variables[i].name == "translation_bandwidth_scale") translation_scale = d.best.values[i];
-  }
-  const scenario::SimulationSpec best_spec = scenario::ApplyCaseParameters(
-      job.simulation, at_best, job.assumed_misalignment_follows_true);
+  const json best_design = design_json(d.best.values);
+  const scenario::SimulationSpec best_spec = search::SpecAt(
+      job.simulation, search::SetAtDesign({}, d.variables, d.best.values), {},
+      job.assumed_misalignment_follows_true);
   json weights = ControllerWeightsJson(best_spec.control);
   weights["source"] = "design";  // the study's weights with the best scales: not the rule's
   weights.erase("rule");
   if (const auto& rule = job.simulation.control.auto_weights) {
-    weights["attitude_bandwidth_rad_s"] = rule->attitude_bandwidth * attitude_scale;
-    weights["translation_bandwidth_rad_s"] = rule->translation_bandwidth * translation_scale;
+    weights["attitude_bandwidth_rad_s"] =
+        rule->attitude_bandwidth * best_design.value("attitude_bandwidth_scale", 1.0);
+    weights["translation_bandwidth_rad_s"] =
+        rule->translation_bandwidth * best_design.value("translation_bandwidth_scale", 1.0);
   }
   // The study's own weights, searched and checked alike: what the design gains.
   json baseline = nullptr;
@@ -285,11 +280,11 @@ Written WriteOutputs(const OutputTarget& target, const study::DesignJob& job,
   const std::string png = DesignCurve(target.directory, target.title, d, &out.warning);
   if (!png.empty()) files["design_curve"] = png;
   out.result = json{{"variables", variables},
-                    {"best_design", design_json(d.best.values)},
+                    {"best_design", best_design},
                     {"best_weights", weights},
                     {"worst", worst},
                     {"objective", d.best.objective},
-                    {"captured_in_time", d.best.captured_in_time},
+                    {"captured_in_time", d.best.CapturedInTime()},
                     {"cases", d.best.cases},
                     {"missed", d.best.missed},
                     {"independent_check", d.check ? d.check->ToJson() : json(nullptr)},

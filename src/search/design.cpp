@@ -6,27 +6,30 @@
 namespace tumbledock::search {
 namespace {
 
-/// Cases of an inner search that did not capture within `limit` [s] (a runaway, a failure or an
-/// early stop never captures).
-long Misses(const std::vector<Evaluation>& history, double limit) {
-  long n = 0;
+/// Adds the cases of an inner search (or its check) to p's capture constraint: those that did
+/// not capture within the time limit (a runaway, a failure or an early stop never captures) are
+/// misses, and p's objective is worst + penalty·(1 + the miss fraction) when there is any.
+void CountCases(const std::vector<Evaluation>& history, const DesignSpec& design, DesignPoint* p) {
   for (const Evaluation& e : history) {
-    const bool captured = e.detail.value("captured", false) && e.detail.contains("capture_time") &&
-                          e.detail["capture_time"].is_number() &&
-                          e.detail["capture_time"].get<double>() <= limit;
-    if (!captured) ++n;
+    const PointOutcome o = PointOutcome::FromJson(e.detail);
+    if (!(o.captured && o.capture_time <= design.capture_time_limit)) ++p->missed;
   }
-  return n;
-}
-
-double DesignObjective(const DesignPoint& p, double penalty) {
-  const double miss_fraction = p.cases > 0 ? static_cast<double>(p.missed) / p.cases : 1.0;
-  return p.worst.search.value + (p.missed > 0 ? penalty * (1.0 + miss_fraction) : 0.0);
+  p->cases += static_cast<long>(history.size());
+  const double miss_fraction = p->cases > 0 ? static_cast<double>(p->missed) / p->cases : 1.0;
+  p->objective = p->worst.search.value +
+                 (p->missed > 0 ? design.capture_penalty * (1.0 + miss_fraction) : 0.0);
 }
 
 double GeometricMiddle(const DesignVariable& v) { return std::sqrt(v.min * v.max); }
 
 }  // namespace
+
+nlohmann::json DesignValuesJson(const std::vector<DesignVariable>& variables,
+                                const std::vector<double>& values) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < variables.size(); ++i) j[variables[i].name] = values[i];
+  return j;
+}
 
 UncertainSet SetAtDesign(const UncertainSet& set, const std::vector<DesignVariable>& variables,
                          const std::vector<double>& values) {
@@ -48,8 +51,7 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
     WorstCaseSettings s = inner;
     s.optimiser.random_comparison = false;  // the design compares weights, not search methods
     if (!last_worst.empty()) s.warm_starts = {last_worst};
-    nlohmann::json tag = nlohmann::json::object();
-    for (std::size_t i = 0; i < vars.size(); ++i) tag[vars[i].name] = values[i];
+    const nlohmann::json tag = DesignValuesJson(vars, values);
     const Progress tagged = [&](const Evaluation& e) {
       if (!progress) return;
       Evaluation copy = e;
@@ -61,10 +63,7 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
     // Common random numbers: every design point's inner search uses the same seed.
     p.worst = FindWorstCase(base, apply ? SetAtDesign(set, vars, values) : set, s, seed, threads,
                             tagged);
-    p.cases = static_cast<long>(p.worst.search.history.size());
-    p.missed = Misses(p.worst.search.history, design.capture_time_limit);
-    p.captured_in_time = p.missed == 0;
-    p.objective = DesignObjective(p, design.capture_penalty);
+    CountCases(p.worst.search.history, design, &p);
     last_worst = p.worst.x;
     result.simulations += p.worst.evaluations;
     return p;
@@ -107,13 +106,10 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
     last_worst = result.best.worst.x;
     const Objective outer = [&](const std::vector<double>& y) {
       std::vector<double> values = middle;
-      ObjectiveValue v;
-      v.detail = nlohmann::json::object();
-      for (std::size_t k = 0; k < varied.size(); ++k) {
-        values[varied[k]] = std::pow(10.0, y[k]);
-      }
-      for (std::size_t i = 0; i < vars.size(); ++i) v.detail[vars[i].name] = values[i];
+      for (std::size_t k = 0; k < varied.size(); ++k) values[varied[k]] = std::pow(10.0, y[k]);
       DesignPoint p = evaluate(values);
+      ObjectiveValue v;
+      v.detail = DesignValuesJson(vars, values);
       v.value = p.objective;
       result.outer.push_back(std::move(p));
       return v;
@@ -142,15 +138,10 @@ DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const Uncertai
 
   // (3) The independent check of a design's worst case; its cases count towards the constraint.
   auto check = [&](DesignPoint* p, const UncertainSet& at) {
-    WorstCaseSettings s = inner;
-    s.optimiser.random_comparison = false;
-    WorstCaseCheck c = CheckWorstCase(base, at, s, p->worst, seed, threads);
+    WorstCaseCheck c = CheckWorstCase(base, at, inner, p->worst, seed, threads);
     result.simulations += c.search.evaluations;
-    p->cases += static_cast<long>(c.search.search.history.size());
-    p->missed += Misses(c.search.search.history, design.capture_time_limit);
-    p->captured_in_time = p->missed == 0;
     if (c.counterexample) p->worst = c.search;
-    p->objective = DesignObjective(*p, design.capture_penalty);
+    CountCases(c.search.search.history, design, p);
     return c;
   };
   result.check = check(&result.best, SetAtDesign(set, vars, result.best.values));

@@ -31,8 +31,8 @@ struct DesignPoint {
   double objective = 0.0;         ///< worst objective + penalty [N·m·s]
   long cases = 0;                 ///< inner evaluations the capture constraint was taken over
   long missed = 0;                ///< of them, not captured within the time limit
-  bool captured_in_time = false;  ///< missed == 0
   WorstCaseResult worst;
+  bool CapturedInTime() const { return missed == 0; }
 };
 
 struct DesignResult {
@@ -49,6 +49,10 @@ struct DesignResult {
   std::string stop_reason;          ///< of the outer polish
   double wall_time = 0.0;           ///< [s]
 };
+
+/// {name: value} of a design's values (progress details, the evaluations and report.json).
+nlohmann::json DesignValuesJson(const std::vector<DesignVariable>& variables,
+                                const std::vector<double>& values);
 
 /// The uncertain set with the design's values fixed (what each inner search runs over).
 UncertainSet SetAtDesign(const UncertainSet& set, const std::vector<DesignVariable>& variables,

@@ -22,26 +22,6 @@ bool IsFailure(const std::string& status) {
   return status == "riccati_failure" || status == "diverged";
 }
 
-PointOutcome FromJson(const json& j) {
-  PointOutcome p;
-  p.parameters = j.value("parameters", json::object());
-  p.status = j.value("status", "");
-  p.message = j.value("message", "");
-  p.peak_demanded_wheel_momentum = j.value("peak_demanded_wheel_momentum", 0.0);
-  if (j.contains("wheel_momentum_limit") && j["wheel_momentum_limit"].is_number()) {
-    p.wheel_momentum_limit = j["wheel_momentum_limit"].get<double>();
-  }
-  p.saturated = j.value("saturated", false);
-  p.runaway = j.value("runaway", false);
-  p.saturation_time = j["saturation_time"].is_number() ? j["saturation_time"].get<double>() : 0.0;
-  p.captured = j.value("captured", false);
-  p.capture_time = j["capture_time"].is_number() ? j["capture_time"].get<double>() : 0.0;
-  p.peak_wheel_torque = j.value("peak_wheel_torque", 0.0);
-  p.end_time = j.value("end_time", 0.0);
-  p.diagnosis_reason = j.value("diagnosis_reason", "");
-  return p;
-}
-
 scenario::CaseParameters CaseAt(const UncertainSet& set, const std::vector<double>& x) {
   if (static_cast<int>(x.size()) != set.Dimensions()) {
     throw std::invalid_argument("a point of the uncertain set needs " +
@@ -89,6 +69,26 @@ json PointOutcome::ToJson() const {
               {"peak_wheel_torque", peak_wheel_torque},
               {"end_time", end_time},
               {"diagnosis_reason", diagnosis_reason}};
+}
+
+PointOutcome PointOutcome::FromJson(const json& j) {
+  PointOutcome p;
+  p.parameters = j.value("parameters", json::object());
+  p.status = j.value("status", "");
+  p.message = j.value("message", "");
+  p.peak_demanded_wheel_momentum = j.value("peak_demanded_wheel_momentum", 0.0);
+  if (j.contains("wheel_momentum_limit") && j["wheel_momentum_limit"].is_number()) {
+    p.wheel_momentum_limit = j["wheel_momentum_limit"].get<double>();
+  }
+  p.saturated = j.value("saturated", false);
+  p.runaway = j.value("runaway", false);
+  p.saturation_time = j["saturation_time"].is_number() ? j["saturation_time"].get<double>() : 0.0;
+  p.captured = j.value("captured", false);
+  p.capture_time = j["capture_time"].is_number() ? j["capture_time"].get<double>() : 0.0;
+  p.peak_wheel_torque = j.value("peak_wheel_torque", 0.0);
+  p.end_time = j.value("end_time", 0.0);
+  p.diagnosis_reason = j.value("diagnosis_reason", "");
+  return p;
 }
 
 Box SearchBox(const UncertainSet& set) {
@@ -207,7 +207,7 @@ WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const Uncert
   r.x = r.search.x;
   for (const Evaluation& e : r.search.history) {
     if (e.x == r.x) {
-      r.worst = FromJson(e.detail);
+      r.worst = PointOutcome::FromJson(e.detail);
       break;
     }
   }
@@ -219,7 +219,7 @@ WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const Uncert
   if (!r.search.random.empty()) {
     for (const Evaluation& e : r.search.random) {
       if (e.x == r.search.random_best_x) {
-        r.random_worst = FromJson(e.detail);
+        r.random_worst = PointOutcome::FromJson(e.detail);
         break;
       }
     }

@@ -86,6 +86,8 @@ struct PointOutcome {
   /// "" when read from an evaluation written before the diagnosis existed).
   std::string diagnosis_reason;
   nlohmann::json ToJson() const;
+  /// The outcome ToJson wrote (an evaluation's `detail`).
+  static PointOutcome FromJson(const nlohmann::json& j);
 };
 
 struct WorstCaseResult {

@@ -70,10 +70,10 @@ TEST(Design, ATimeLimitTheStudysWeightsMissIsMetByAFasterApproach) {
   EXPECT_EQ(own.values, std::vector<double>{1.0});
   // Every case of the baseline captures at ≈ 269 s, after the limit: all miss, full penalty.
   EXPECT_EQ(own.missed, own.cases);
-  EXPECT_FALSE(own.captured_in_time);
+  EXPECT_FALSE(own.CapturedInTime());
   EXPECT_DOUBLE_EQ(own.objective, own.worst.search.value + kPenaltyNms * 2.0);
   // The best design captures every case in time, which needs s_t ≥ 269/240 = 1.12.
-  EXPECT_TRUE(r.best.captured_in_time);
+  EXPECT_TRUE(r.best.CapturedInTime());
   EXPECT_EQ(r.best.missed, 0);
   EXPECT_GT(r.best.cases, 0);
   EXPECT_GT(r.best.values[0], 269.0 / kTimeLimitS);
