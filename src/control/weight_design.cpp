@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <utility>
 
 #include "control/relative_state.h"
 #include "core/error.h"
+#include "core/format.h"
 
 namespace tumbledock::control {
 namespace {
@@ -16,12 +16,6 @@ namespace {
 // Sweeps of the capacity fit: each one can only lower a bandwidth towards its floor, so the
 // iteration settles in a few; the cap only guards against a cycle.
 constexpr int kMaxCapacitySweeps = 50;
-
-std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char buffer[320];
-  std::snprintf(buffer, sizeof buffer, format, a, b, c);
-  return buffer;
-}
 
 /// The largest ω ≥ 0 with k2·ω² + k1·ω ≤ budget (k1, k2 ≥ 0); +∞ when nothing grows with ω.
 double LargestBandwidthWithin(double k2, double k1, double budget) {
@@ -168,32 +162,41 @@ WeightDesign DesignWeights(const WeightDesignInputs& in, const WeightRule& rule)
   d.predicted_peak_thrust = p.thrust;
 
   if (d.torque_capacity_binds) {
-    d.notes.push_back(Format("attitude bandwidth lowered from %.4g to %.4g rad/s to fit the "
-                             "wheel torque (attitude stiffness)", w_a_start, w_a));
+    d.notes.push_back(
+        FormatNumbers("attitude bandwidth lowered from %.4g to %.4g rad/s to fit the "
+                      "wheel torque (attitude stiffness)",
+                      w_a_start, w_a));
   }
   if (d.thrust_capacity_binds) {
-    d.notes.push_back(Format("translation bandwidth lowered from %.4g to %.4g rad/s to fit the "
-                             "thrust (approach stiffness)", w_t_start, w_t));
+    d.notes.push_back(
+        FormatNumbers("translation bandwidth lowered from %.4g to %.4g rad/s to fit the "
+                      "thrust (approach stiffness)",
+                      w_t_start, w_t));
   }
   if (in.thrust_max && d.holding_thrust > *in.thrust_max) {
-    d.notes.push_back(Format("holding the grip point needs %.3g N (m·Ω²·|Ω̂ × (P_D − P_C)|), more "
-                             "than the %.3g N per axis the thrusters give: no weight can make "
-                             "this capture", d.holding_thrust, *in.thrust_max));
+    d.notes.push_back(
+        FormatNumbers("holding the grip point needs %.3g N (m·Ω²·|Ω̂ × (P_D − P_C)|), more "
+                      "than the %.3g N per axis the thrusters give: no weight can make "
+                      "this capture",
+                      d.holding_thrust, *in.thrust_max));
   } else if (in.thrust_max && p.thrust > *in.thrust_max) {
-    d.notes.push_back(Format("the approach asks %.3g N at first, more than the %.3g N per axis: "
-                             "it starts thrust-limited (the command is scaled into the limit)",
-                             p.thrust, *in.thrust_max));
+    d.notes.push_back(
+        FormatNumbers("the approach asks %.3g N at first, more than the %.3g N per axis: "
+                      "it starts thrust-limited (the command is scaled into the limit)",
+                      p.thrust, *in.thrust_max));
   }
   if (in.wheel_torque_max && d.tracking_torque > *in.wheel_torque_max) {
-    d.notes.push_back(Format("turning with the debris needs %.3g N·m, more than the %.3g N·m per "
-                             "wheel: no weight can make this capture",
-                             d.tracking_torque, *in.wheel_torque_max));
+    d.notes.push_back(
+        FormatNumbers("turning with the debris needs %.3g N·m, more than the %.3g N·m per "
+                      "wheel: no weight can make this capture",
+                      d.tracking_torque, *in.wheel_torque_max));
   } else if (in.wheel_torque_max && p.torque > *in.wheel_torque_max) {
     d.despin_time = I_max * rate0 / (*in.wheel_torque_max - d.tracking_torque);
-    d.notes.push_back(Format("the acquisition asks %.3g N·m at first, more than the %.3g N·m per "
-                             "wheel: it starts torque-limited, and the despin alone takes at "
-                             "least I·|w_CD(0)|/(τ_max − τ_track) = %.3g s",
-                             p.torque, *in.wheel_torque_max, d.despin_time));
+    d.notes.push_back(
+        FormatNumbers("the acquisition asks %.3g N·m at first, more than the %.3g N·m per "
+                      "wheel: it starts torque-limited, and the despin alone takes at "
+                      "least I·|w_CD(0)|/(τ_max − τ_track) = %.3g s",
+                      p.torque, *in.wheel_torque_max, d.despin_time));
   }
 
   // The LQR weights of the two double integrators (file comment, step 4).

@@ -1,24 +1,14 @@
 #include "report/controller_weights_output.h"
 
-#include <vector>
+#include "core/diagonal_values.h"
 
 namespace tumbledock::report {
-namespace {
-
-template <typename Matrix>
-std::vector<double> Diagonal(const Matrix& m) {
-  std::vector<double> d(static_cast<size_t>(m.rows()));
-  for (int i = 0; i < m.rows(); ++i) d[static_cast<size_t>(i)] = m(i, i);
-  return d;
-}
-
-}  // namespace
 
 nlohmann::json ControllerWeightsJson(const scenario::ControlSpec& control) {
   if (control.mode != scenario::ControlMode::kSdre) return nullptr;
   nlohmann::json j{{"source", control.auto_weights ? "auto" : "given"},
-                   {"Q_diagonal", Diagonal(control.sdre.Q)},
-                   {"R_diagonal", Diagonal(control.sdre.R)},
+                   {"Q_diagonal", DiagonalValues(control.sdre.Q)},
+                   {"R_diagonal", DiagonalValues(control.sdre.R)},
                    {"scale_into_limits", control.sdre.scale_into_limits}};
   if (control.auto_weights) {
     const control::WeightDesign& d = *control.auto_weights;

@@ -2,21 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/constants.h"
+#include "core/format.h"
 
 namespace tumbledock::sim {
 namespace {
 
 double MaxAbs(const Vector3d& a, const Vector3d& b) {
   return std::max(a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff());
-}
-
-std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char buffer[160];
-  std::snprintf(buffer, sizeof buffer, format, a, b, c);
-  return buffer;
 }
 
 struct ErrorName {
@@ -166,13 +160,13 @@ NonCaptureDiagnosis Diagnose(RunEnd end, double end_time, const LimitActivity& a
   };
   const std::array<Limit, 3> candidates{{
       {NonCaptureReason::kWheelMomentumSaturated, d.wheel_momentum_fraction,
-       limits.wheel_momentum ? Format("H_max %.3g N·m·s", *limits.wheel_momentum) : ""},
+       limits.wheel_momentum ? FormatNumbers("H_max %.3g N·m·s", *limits.wheel_momentum) : ""},
       {NonCaptureReason::kWheelTorqueLimit, d.wheel_torque_fraction,
-       Format("needs %.3g N·m per wheel, has %.3g", d.peak_demanded_wheel_torque,
-              limits.wheel_torque.value_or(NAN))},
+       FormatNumbers("needs %.3g N·m per wheel, has %.3g", d.peak_demanded_wheel_torque,
+                     limits.wheel_torque.value_or(NAN))},
       {NonCaptureReason::kThrustLimit, d.thrust_fraction,
-       Format("needs %.3g N per axis, has %.3g", d.peak_demanded_thrust,
-              limits.thrust_per_axis.value_or(NAN))},
+       FormatNumbers("needs %.3g N per axis, has %.3g", d.peak_demanded_thrust,
+                     limits.thrust_per_axis.value_or(NAN))},
   }};
   const Limit* dominant = nullptr;
   for (const Limit& l : candidates) {
@@ -188,9 +182,9 @@ NonCaptureDiagnosis Diagnose(RunEnd end, double end_time, const LimitActivity& a
     if (e[i]->trend != ErrorTrend::kShrinking) all_shrinking = false;
     const ErrorName& name = kErrorNames[i];
     unconverged += (unconverged.empty() ? "" : ", ") + std::string(name.name) + " " +
-                   Format("%.3g", e[i]->final_value * name.scale) + " " + name.unit +
-                   Format(" (tolerance %.3g, ", e[i]->tolerance * name.scale) +
-                   (e[i]->trend == ErrorTrend::kShrinking     ? "shrinking)"
+                   FormatNumbers("%.3g", e[i]->final_value * name.scale) + " " + name.unit +
+                   FormatNumbers(" (tolerance %.3g, ", e[i]->tolerance * name.scale) +
+                   (e[i]->trend == ErrorTrend::kShrinking      ? "shrinking)"
                     : e[i]->trend == ErrorTrend::kNotShrinking ? "not shrinking)"
                                                                : "trend unknown)");
   }
@@ -214,17 +208,18 @@ NonCaptureDiagnosis Diagnose(RunEnd end, double end_time, const LimitActivity& a
   m = Describe(d.reason);
   if (d.reason == NonCaptureReason::kTimeLimitConverging ||
       d.reason == NonCaptureReason::kNotConverging) {
-    m += Format(" at t = %.4g s", end_time);
+    m += FormatNumbers(" at t = %.4g s", end_time);
   } else if (end == RunEnd::kTimeLimit) {
-    m += Format(" (time limit t = %.4g s reached)", end_time);
+    m += FormatNumbers(" (time limit t = %.4g s reached)", end_time);
   } else if (end != RunEnd::kUncontrolled) {
-    m += Format(" (run ended at t = %.4g s)", end_time);
+    m += FormatNumbers(" (run ended at t = %.4g s)", end_time);
   }
   if (dominant != nullptr) {
     m += std::string(dominant->reason == d.reason ? ": active on " : "; ") +
-         (dominant->reason == d.reason ? "" : std::string(Describe(dominant->reason)) + " active on ") +
-         Format("%.0f %% of the %.0f control steps", 100.0 * dominant->fraction,
-                static_cast<double>(a.steps));
+         (dominant->reason == d.reason ? ""
+                                       : std::string(Describe(dominant->reason)) + " active on ") +
+         FormatNumbers("%.0f %% of the %.0f control steps", 100.0 * dominant->fraction,
+                       static_cast<double>(a.steps));
     if (!dominant->detail.empty()) m += " (" + dominant->detail + ")";
   }
   if (d.reason != NonCaptureReason::kUncontrolled && !unconverged.empty()) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/diagonal_values.h"
+
 namespace tumbledock::study {
 namespace {
 
@@ -85,10 +87,8 @@ json PartStudyJson(const Study& s, const std::string& part, const std::string& k
     // them, not with weights re-derived for its own (lifted) limits.
     json& sdre = doc["control"]["sdre"];
     sdre.erase("weights");
-    const Vector12d q = control.sdre.Q.diagonal();
-    const Vector6d r = control.sdre.R.diagonal();
-    sdre["Q_diagonal"] = std::vector<double>(q.data(), q.data() + q.size());
-    sdre["R_diagonal"] = std::vector<double>(r.data(), r.data() + r.size());
+    sdre["Q_diagonal"] = DiagonalValues(control.sdre.Q);
+    sdre["R_diagonal"] = DiagonalValues(control.sdre.R);
   }
   if (lift_limits) {
     doc["actuators"]["wheel_momentum_max_Nms"] = nullptr;

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/constants.h"
+#include "core/diagonal_values.h"
 #include "core/error.h"
 #include "scenario/auto_weights.h"
 
@@ -179,9 +180,7 @@ bool ReadWeights(StudyReader& r, const control::SdreSettings& d, control::SdreSe
     ReadDiagonal(r, "/control/sdre/Q_diagonal", Bounds::NonNegative(),
                  "expected 12 non-negative numbers", &s->Q);
   } else {
-    const Vector12d q = d.Q.diagonal();
-    r.resolved()[nlohmann::json::json_pointer("/control/sdre/Q_diagonal")] =
-        std::vector<double>(q.data(), q.data() + q.size());
+    r.resolved()[nlohmann::json::json_pointer("/control/sdre/Q_diagonal")] = DiagonalValues(d.Q);
   }
   return false;
 }
