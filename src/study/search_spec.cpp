@@ -185,9 +185,8 @@ search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind,
   const std::vector<std::string>& known = scenario::CaseParameterNames();
   for (const auto& [name, entry] : uncertain.items()) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      r.AddIssue("/search/uncertain/" + name, "unknown parameter; known: " + list);
+      r.AddIssue("/search/uncertain/" + name,
+                 "unknown parameter; known: " + scenario::CaseParameterList());
       continue;
     }
     (void)entry;
