@@ -11,6 +11,8 @@ find_package(LAPACK REQUIRED)
 # LAPACKE and Random123 have no CMake package: cmake/FindLAPACKE.cmake, cmake/FindRandom123.cmake.
 find_package(LAPACKE MODULE REQUIRED)
 find_package(Random123 MODULE REQUIRED)
+# OpenTURNS (libopenturns-dev) exports a plain target OT; analysis/ links it as tumbledock::openturns.
+find_package(OpenTURNS CONFIG REQUIRED)
 if(TUMBLEDOCK_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)
@@ -31,3 +33,7 @@ add_library(tumbledock::lapacke ALIAS tumbledock_lapacke)
 add_library(tumbledock_random123 INTERFACE)
 target_link_libraries(tumbledock_random123 INTERFACE Random123::Random123)
 add_library(tumbledock::random123 ALIAS tumbledock_random123)
+
+add_library(tumbledock_openturns INTERFACE)
+target_link_libraries(tumbledock_openturns INTERFACE OT)
+add_library(tumbledock::openturns ALIAS tumbledock_openturns)

@@ -169,9 +169,9 @@ std::vector<double> ShiftedSobolPoint(std::uint64_t seed, std::uint32_t stream, 
 CaseParameters CaseSampler::Case(long index) const {
   TUMBLEDOCK_CHECK(index >= 0 && index < design_.cases,
                    "case " + std::to_string(index) + " of " + std::to_string(design_.cases));
-  CaseParameters c;
-  c.index = index;
   if (design_.kind == CampaignKind::kSweep) {
+    CaseParameters c;
+    c.index = index;
     long rest = index;
     c.values.resize(design_.grid.size());
     for (std::size_t a = design_.grid.size(); a-- > 0;) {
@@ -182,9 +182,21 @@ CaseParameters CaseSampler::Case(long index) const {
     }
     return c;
   }
-  const std::vector<double> u = UnitPoint(index);
+  CaseParameters c = ParametersAtUnitPoint(design_.parameters, UnitPoint(index));
+  c.index = index;
+  return c;
+}
+
+CaseParameters ParametersAtUnitPoint(const std::vector<ParameterDistribution>& parameters,
+                                     const std::vector<double>& u) {
+  int dimensions = 0;
+  for (const ParameterDistribution& p : parameters) dimensions += p.Dimensions();
+  TUMBLEDOCK_CHECK(static_cast<int>(u.size()) == dimensions,
+                   "a unit point of " + std::to_string(u.size()) + " coordinates for " +
+                       std::to_string(dimensions) + " dimensions");
+  CaseParameters c;
   std::size_t d = 0;
-  for (const ParameterDistribution& p : design_.parameters) {
+  for (const ParameterDistribution& p : parameters) {
     NamedValue v{p.name, {}};
     switch (p.kind) {
       case DistributionKind::kUniform:
@@ -211,6 +223,28 @@ CaseParameters CaseSampler::Case(long index) const {
     c.values.push_back(std::move(v));
   }
   return c;
+}
+
+std::vector<std::string> UnitCoordinateNames(const std::vector<ParameterDistribution>& parameters) {
+  std::vector<std::string> names;
+  for (const ParameterDistribution& p : parameters) {
+    switch (p.kind) {
+      case DistributionKind::kUniform: names.push_back(p.name); break;
+      case DistributionKind::kNormal:
+        if (p.size == 1) {
+          names.push_back(p.name);
+        } else {
+          for (const char* axis : {"[x]", "[y]", "[z]"}) names.push_back(p.name + axis);
+        }
+        break;
+      case DistributionKind::kSphere:
+        names.push_back(p.name + "[polar]");
+        names.push_back(p.name + "[azimuth]");
+        break;
+      case DistributionKind::kFixed: break;
+    }
+  }
+  return names;
 }
 
 }  // namespace tumbledock::analysis

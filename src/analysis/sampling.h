@@ -90,6 +90,15 @@ double PhiloxUniform(std::uint64_t seed, std::uint64_t a, std::uint32_t b, std::
 std::vector<double> ShiftedSobolPoint(std::uint64_t seed, std::uint32_t stream, long index,
                                       int dimensions);
 
+/// The parameter values at a point u ∈ [0, 1)^D (D = the parameters' dimensions, in order),
+/// through each distribution as above; index 0. The one mapping every sampler and the
+/// probabilistic kinds (analysis/reliability.h, analysis/sensitivity.h) share.
+CaseParameters ParametersAtUnitPoint(const std::vector<ParameterDistribution>& parameters,
+                                     const std::vector<double>& u);
+/// A name per coordinate of u: the parameter's name for a scalar, name[x|y|z] for a normal vector,
+/// name[polar] (u₁: z = 1 − 2u₁) and name[azimuth] (u₂: φ = 2πu₂) for a sphere direction.
+std::vector<std::string> UnitCoordinateNames(const std::vector<ParameterDistribution>& parameters);
+
 /// Maps the case index to its parameter values. Immutable after construction, so any number
 /// of threads may call Case() at once.
 class CaseSampler {

@@ -7,3 +7,6 @@ tumbledock_add_test(analysis_campaign_cli_test SOURCES campaign_cli_test.cpp
 add_dependencies(analysis_campaign_cli_test tumbledock)
 tumbledock_add_test(analysis_campaign_diagnosis_test SOURCES campaign_diagnosis_test.cpp
   DEPS tumbledock::analysis tumbledock::test_support)
+# The probabilistic kinds' OpenTURNS core against closed forms (analytic limit states, Ishigami).
+tumbledock_add_test(analysis_reliability_test SOURCES reliability_test.cpp DEPS tumbledock::analysis)
+tumbledock_add_test(analysis_sensitivity_test SOURCES sensitivity_test.cpp DEPS tumbledock::analysis)
