@@ -9,6 +9,8 @@
 #include <openturns/ThresholdEvent.hxx>
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -28,6 +30,20 @@ void Check(bool ok, const std::string& what) {
 /// N·p₀ (the chains of a level, at least one), dividing N.
 long ChainsPerLevel(const ReliabilitySettings& s) {
   return std::max<long>(1, std::lround(static_cast<double>(s.samples_per_level) * s.conditional_probability));
+}
+
+/// The model with a non-finite value replaced by kFailureValue and counted (concurrently).
+UnitModel FailuresExceed(const UnitModel& model, std::shared_ptr<std::atomic<long>> count) {
+  UnitModel m = model;
+  m.evaluate = [f = model.evaluate, count](const std::vector<double>& u) {
+    std::vector<double> y = f(u);
+    if (!std::isfinite(y[0])) {
+      y[0] = kFailureValue;
+      count->fetch_add(1);
+    }
+    return y;
+  };
+  return m;
 }
 
 OT::ThresholdEvent ExceedanceEvent(const OT::Function& f, int dimensions, double threshold) {
@@ -65,7 +81,9 @@ CrudeEstimate EstimateExceedanceByCrudeSampling(const UnitModel& model, double t
   options.planned = samples;
   ModelCounter local;
   if (counter == nullptr) counter = &local;
-  const OT::Function f = ToOpenTurnsFunction(model, InputSpace::kStandardNormal, &options, counter);
+  const auto failures = std::make_shared<std::atomic<long>>(0);
+  const OT::Function f = ToOpenTurnsFunction(FailuresExceed(model, failures),
+                                             InputSpace::kStandardNormal, &options, counter);
   OT::ProbabilitySimulationAlgorithm crude(
       ExceedanceEvent(f, static_cast<int>(model.inputs.size()), threshold),
       OT::MonteCarloExperiment());
@@ -77,6 +95,7 @@ CrudeEstimate EstimateExceedanceByCrudeSampling(const UnitModel& model, double t
   crude.run();
   const OT::ProbabilitySimulationResult r = crude.getResult();
   CrudeEstimate c;
+  c.non_finite = failures->load();
   c.samples = static_cast<long>(r.getOuterSampling() * r.getBlockSize());
   c.failures = std::lround(r.getProbabilityEstimate() * static_cast<double>(c.samples));
   c.interval = ClopperPearson(c.failures, c.samples);
@@ -106,7 +125,9 @@ ReliabilityResult EstimateExceedanceProbability(const UnitModel& model, double t
   ModelRunOptions ss_options = options;
   ss_options.stage = "subset simulation";
   ModelCounter counter;
-  const OT::Function f = ToOpenTurnsFunction(model, InputSpace::kStandardNormal, &ss_options, &counter);
+  const auto failures = std::make_shared<std::atomic<long>>(0);
+  const OT::Function f = ToOpenTurnsFunction(FailuresExceed(model, failures),
+                                             InputSpace::kStandardNormal, &ss_options, &counter);
   OT::SubsetSampling ss(ExceedanceEvent(f, dimensions, threshold), s.proposal_range,
                         s.conditional_probability);
   // N = outer × block. OpenTURNS 1.20 advances each Markov chain once per outer step, so one
@@ -128,6 +149,7 @@ ReliabilityResult EstimateExceedanceProbability(const UnitModel& model, double t
   r.probability = result.getProbabilityEstimate();
   r.coefficient_of_variation = result.getCoefficientOfVariation();
   r.simulations = counter.evaluations;
+  r.non_finite = failures->load();
   const OT::Point t = ss.getThresholdPerStep();
   const OT::Point p = ss.getProbabilityEstimatePerStep();
   const OT::Point cv = ss.getCoefficientOfVariationPerStep();
@@ -148,6 +170,7 @@ ReliabilityResult EstimateExceedanceProbability(const UnitModel& model, double t
                                                 s.samples_per_level, seed ^ kCrudeStream, options,
                                                 &crude_counter);
     r.crude_simulations = crude_counter.evaluations;
+    r.non_finite += r.crude->non_finite;
   }
   if (r.probability > 0.0 && r.coefficient_of_variation > 0.0) {
     const double n = static_cast<double>(r.crude ? r.crude->samples : r.simulations);

@@ -17,6 +17,9 @@
 /// of the standard normal space (the largest joint density; the nearest approximates the FORM
 /// design point), with their distance β = |z|.
 ///
+/// A model value that is not finite (a run that failed numerically) counts as exceeding any
+/// threshold: it is given the value kFailureValue and counted (non_finite).
+///
 /// Determinism: OpenTURNS' generator is seeded from `seed` and used on the calling thread only;
 /// every batch runs on the engine (analysis/unit_model_ot.cpp), so the numbers are the same for
 /// any thread count.
@@ -28,6 +31,9 @@
 #include "analysis/unit_model.h"
 
 namespace tumbledock::analysis {
+
+/// The value a non-finite model value takes: above any threshold, finite for OpenTURNS' quantiles.
+inline constexpr double kFailureValue = 1e300;
 
 struct ReliabilitySettings {
   long samples_per_level = 1000;         ///< N, each level's sample size
@@ -56,6 +62,7 @@ struct CrudeEstimate {
   ProportionInterval interval;  ///< estimate and Clopper–Pearson 95 % interval
   /// √((1 − p̂)/(n·p̂)); none when no sample failed (the estimate is 0, its CV undefined).
   std::optional<double> coefficient_of_variation;
+  long non_finite = 0;  ///< evaluations without a value, counted as failures
 };
 
 struct ReliabilityResult {
@@ -74,6 +81,9 @@ struct ReliabilityResult {
   std::optional<double> crude_cv_at_estimate;
   std::optional<double> variance_reduction;
   long crude_simulations = 0;
+  /// Evaluations without a value (NaN: a run that failed numerically), counted as exceeding the
+  /// threshold (a failure mode is a failure): subset's and crude's together.
+  long non_finite = 0;
   double wall_time = 0.0;  ///< [s]
 };
 

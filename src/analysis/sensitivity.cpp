@@ -7,7 +7,10 @@
 #include <openturns/SaltelliSensitivityAlgorithm.hxx>
 #include <openturns/SobolIndicesExperiment.hxx>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -75,7 +78,20 @@ SensitivityResult EstimateSobolIndices(const UnitModel& model, const Sensitivity
   run.planned = static_cast<long>(x.getSize());
   ModelCounter counter;
   const OT::Function f = ToOpenTurnsFunction(model, InputSpace::kUniform, &run, &counter);
-  const OT::Sample y = f(x);
+  OT::Sample y = f(x);
+  std::vector<long> non_finite(y.getDimension(), 0);
+  for (OT::UnsignedInteger k = 0; k < y.getDimension(); ++k) {
+    double largest = -std::numeric_limits<double>::infinity();
+    for (OT::UnsignedInteger i = 0; i < y.getSize(); ++i) {
+      if (std::isfinite(y(i, k))) largest = std::max(largest, y(i, k));
+    }
+    for (OT::UnsignedInteger i = 0; i < y.getSize(); ++i) {
+      if (!std::isfinite(y(i, k))) {
+        y(i, k) = std::isfinite(largest) ? largest : 0.0;
+        ++non_finite[k];
+      }
+    }
+  }
 
   SensitivityResult r;
   r.inputs = model.inputs;
@@ -84,6 +100,7 @@ SensitivityResult EstimateSobolIndices(const UnitModel& model, const Sensitivity
   for (OT::UnsignedInteger k = 0; k < y.getDimension(); ++k) {
     OutputSensitivity o;
     o.output = model.outputs[k];
+    o.non_finite = non_finite[k];
     // The mean and variance of the 2N independent points (A and B), as the estimators use them.
     const OT::Sample ab = y.getMarginal(k).select([&] {
       OT::Indices first(2 * n);

@@ -47,6 +47,10 @@ struct OutputSensitivity {
   double variance = 0.0;  ///< of the A and B samples (2N points)
   /// False when the output does not vary (variance 0): the indices are undefined, left empty.
   bool defined = true;
+  /// Evaluations without a value (NaN: a run that failed numerically), given the largest finite
+  /// value of the output (a failure as the worst outcome seen) so the pick-freeze design stays
+  /// whole; reported so a reader can judge the indices.
+  long non_finite = 0;
   std::vector<SobolIndex> first;  ///< per input, in the model's order
   std::vector<SobolIndex> total;
 };

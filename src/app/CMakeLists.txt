@@ -2,7 +2,7 @@
 # feasibility composition of the other kinds.
 tumbledock_add_library(app
   SOURCES run_command.cpp run_job.cpp run_feasibility.cpp evaluation_journal.cpp progress_printer.cpp
-          rerun_command.cpp
+          run_probabilistic.cpp rerun_command.cpp
           report_command.cpp
   DEPS tumbledock::study tumbledock::report)
 target_compile_definitions(tumbledock_app PRIVATE TUMBLEDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

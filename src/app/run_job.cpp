@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/evaluation_journal.h"
 #include "scenario/case_parameters.h"
+#include "scenario/run_quantity.h"
 
 namespace tumbledock::app {
 namespace {
@@ -110,6 +111,32 @@ std::string Summary(const study::FeasibilityJob&, const feasibility::Feasibility
                     const json&) {
   return std::string("verdict ") + feasibility::ToString(o.assessment.verdict) +
          (o.LowConfidence() ? " (low confidence)" : "") + " (" + o.assessment.reason + ")";
+}
+
+std::string Summary(const study::ReliabilityJob& job, const analysis::ReliabilityResult& r,
+                    const json&) {
+  std::ostringstream o;
+  o << "P(" << scenario::ToString(job.reliability.quantity) << " > " << r.threshold << ") = "
+    << r.probability << " (CV " << r.coefficient_of_variation << ", " << r.levels.size()
+    << " levels, " << r.simulations << " simulations)"
+    << (r.reached_threshold ? "" : " — an UPPER BOUND: the levels stopped before the threshold");
+  if (r.crude) {
+    o << "; crude Monte Carlo of the same cost: " << r.crude->failures << " of " << r.crude->samples
+      << " (95 % interval [" << r.crude->interval.lower << ", " << r.crude->interval.upper << "])";
+  }
+  if (r.variance_reduction) o << "; variance reduction " << *r.variance_reduction;
+  return o.str();
+}
+
+std::string Summary(const study::SensitivityJob&, const analysis::SensitivityResult& r,
+                    const json& written) {
+  std::ostringstream o;
+  o << r.simulations << " simulations in " << r.wall_time << " s";
+  for (const json& d : written.value("drivers", json::array())) {
+    o << "; " << d["output"].get<std::string>() << " driven by " << d["input"].get<std::string>()
+      << " (S_T " << d["total"].get<double>() << ")";
+  }
+  return o.str();
 }
 
 search::WorstCaseSettings SearchSettings(const study::SearchJob& job) { return job.Settings(); }

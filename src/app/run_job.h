@@ -16,6 +16,7 @@
 #include "report/campaign_output.h"
 #include "report/feasibility_output.h"
 #include "report/output_target.h"
+#include "report/probabilistic_output.h"
 #include "report/search_output.h"
 #include "report/simulation_output.h"
 #include "scenario/simulation_run.h"
@@ -44,6 +45,9 @@ search::CheckedWorstCase Run(const study::WorstCaseJob& job, const RunContext& c
 search::DesignResult Run(const study::DesignJob& job, const RunContext& context);
 search::SizingResult Run(const study::SizingJob& job, const RunContext& context);
 boundary::BoundaryRun Run(const boundary::BoundaryJob& job, const RunContext& context);
+/// Kinds reliability and sensitivity (app/run_probabilistic.cpp).
+analysis::ReliabilityResult Run(const study::ReliabilityJob& job, const RunContext& context);
+analysis::SensitivityResult Run(const study::SensitivityJob& job, const RunContext& context);
 /// The parts, each a study of its own kind run into its sub-folder, then the verdict.
 feasibility::FeasibilityOutcome Run(const study::FeasibilityJob& job, const RunContext& context);
 

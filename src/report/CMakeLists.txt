@@ -17,6 +17,7 @@ tumbledock_add_library(report
     html_report.cpp html_text.cpp html_sections.cpp html_figures.cpp boundary_output.cpp
     boundary_figures.cpp boundary_report.cpp boundary_check_output.cpp search_output.cpp
     feasibility_output.cpp feasibility_part_summary.cpp controller_weights_output.cpp
+    probabilistic_output.cpp
   DEPS tumbledock::schema tumbledock::study tumbledock::feasibility tumbledock::boundary tumbledock::search
        tumbledock::analysis nlohmann_json::nlohmann_json)
 target_include_directories(tumbledock_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

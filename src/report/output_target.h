@@ -2,7 +2,7 @@
 /// Where a study's outputs go and what every report.json carries besides its result: the
 /// folder, the kind, the study (resolved) and the provenance. Each kind's writer (one per kind:
 /// simulation_output.h, campaign_output.h, search_output.h, boundary_output.h,
-/// feasibility_output.h) takes one of these and its kind's typed outcome and returns Written.
+/// feasibility_output.h, probabilistic_output.h) takes one of these and its kind's typed outcome and returns Written.
 #include <nlohmann/json.hpp>
 #include <string>
 

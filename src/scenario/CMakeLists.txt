@@ -2,4 +2,5 @@
 # case parameters and how each is applied to a simulation.
 tumbledock_add_library(scenario
   SOURCES simulation_spec.cpp simulation_run.cpp case_parameters.cpp auto_weights.cpp
+          run_quantity.cpp
   DEPS tumbledock::sim)

@@ -128,7 +128,54 @@ analysis::GridAxis ReadAxis(StudyReader& r, const std::string& name, const CaseP
   return axis;
 }
 
+std::vector<analysis::ParameterDistribution> ReadDistributions(StudyReader& r) {
+  std::vector<analysis::ParameterDistribution> parameters;
+  const json& section = r.document().at(json::json_pointer("/campaign"));
+  if (section.contains("parameters") && section["parameters"].is_object()) {
+    for (const auto& [name, distribution] : section["parameters"].items()) {
+      const CaseParameterInfo* info = scenario::FindCaseParameter(name);
+      if (info == nullptr) {
+        r.AddIssue("/campaign/parameters/" + name, "unknown parameter; known: " + scenario::CaseParameterList());
+        continue;
+      }
+      parameters.push_back(ReadDistribution(r, name, *info));
+    }
+  } else {
+    r.resolved()[json::json_pointer("/campaign/parameters")] = json::object();
+  }
+  return parameters;
+}
+
 }  // namespace
+
+analysis::CampaignDesign ReadUncertainty(StudyReader& r, const std::string& kind,
+                                         std::uint64_t seed) {
+  analysis::CampaignDesign design;
+  design.seed = seed;
+  if (!r.Has("/campaign")) {
+    r.AddIssue("/campaign", "a " + kind +
+                                " study needs a campaign section: its parameters are the "
+                                "uncertainty");
+    return design;
+  }
+  const json& section = r.document().at(json::json_pointer("/campaign"));
+  for (const char* key : {"cases", "sampling", "grid"}) {
+    if (section.contains(key)) {
+      r.AddIssue(std::string("/campaign/") + key,
+                 "not used by a " + kind + " study: it reads the parameters' distributions only "
+                 "and draws its own samples (/" + kind + ")");
+    }
+  }
+  design.parameters = ReadDistributions(r);
+  int dimensions = 0;
+  for (const analysis::ParameterDistribution& p : design.parameters) dimensions += p.Dimensions();
+  if (dimensions == 0 && !r.HasIssues()) {
+    r.AddIssue("/campaign/parameters",
+               "nothing is uncertain: give at least one parameter with a distribution other than "
+               "fixed");
+  }
+  return design;
+}
 
 analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uint64_t seed) {
   analysis::CampaignDesign design;  // its in-class defaults are the fallbacks below
@@ -178,18 +225,7 @@ analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uin
   design.sampling = sampling == "lhs"     ? analysis::Sampling::kLatinHypercube
                     : sampling == "sobol" ? analysis::Sampling::kSobol
                                           : analysis::Sampling::kRandom;
-  if (section.contains("parameters") && section["parameters"].is_object()) {
-    for (const auto& [name, distribution] : section["parameters"].items()) {
-      const CaseParameterInfo* info = scenario::FindCaseParameter(name);
-      if (info == nullptr) {
-        r.AddIssue("/campaign/parameters/" + name, "unknown parameter; known: " + scenario::CaseParameterList());
-        continue;
-      }
-      design.parameters.push_back(ReadDistribution(r, name, *info));
-    }
-  } else {
-    r.resolved()[json::json_pointer("/campaign/parameters")] = json::object();
-  }
+  design.parameters = ReadDistributions(r);
   if (design.sampling == analysis::Sampling::kSobol) {
     int dimensions = 0;
     for (const analysis::ParameterDistribution& p : design.parameters) dimensions += p.Dimensions();

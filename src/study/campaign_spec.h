@@ -3,6 +3,7 @@
 /// analysis::CampaignDesign. The parameters a campaign may vary and what each does to the base
 /// simulation are scenario/case_parameters.h's catalogue.
 #include <cstdint>
+#include <string>
 
 #include "analysis/sampling.h"
 #include "study/study_reader.h"
@@ -11,5 +12,10 @@ namespace tumbledock::study {
 
 /// Reads /campaign of a montecarlo (`sweep` false) or sweep study; issues go to `reader`.
 analysis::CampaignDesign ReadCampaignDesign(StudyReader& reader, bool sweep, std::uint64_t seed);
+
+/// Reads /campaign/parameters alone, the uncertainty of a `kind` study that draws its own samples
+/// (reliability, sensitivity: study/probabilistic_spec.h); cases, sampling and grid are refused.
+analysis::CampaignDesign ReadUncertainty(StudyReader& reader, const std::string& kind,
+                                         std::uint64_t seed);
 
 }  // namespace tumbledock::study

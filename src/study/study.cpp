@@ -46,10 +46,24 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
     study.feasibility = ReadFeasibilitySpec(reader, study.simulation.settings.duration);
     // Its Monte Carlo part is a montecarlo campaign over the uncertainty.
     if (reader.Has("/campaign")) study.campaign = ReadCampaignDesign(reader, false, study.seed);
+  } else if (study.IsProbabilistic()) {
+    study.campaign = ReadUncertainty(reader, ToString(study.kind), study.seed);
   } else if (study.IsCampaign()) {
     study.campaign = ReadCampaignDesign(reader, study.kind == StudyKind::kSweep, study.seed);
   } else if (reader.Has("/campaign")) {
-    reader.AddIssue("/campaign", "only meaningful for kinds montecarlo and sweep");
+    reader.AddIssue("/campaign",
+                    "only meaningful for kinds montecarlo, sweep, feasibility, reliability and "
+                    "sensitivity");
+  }
+  if (study.kind == StudyKind::kReliability) {
+    study.reliability = ReadReliabilitySpec(reader, study.simulation);
+  } else if (reader.Has("/reliability")) {
+    reader.AddIssue("/reliability", "only meaningful for kind reliability");
+  }
+  if (study.kind == StudyKind::kSensitivity) {
+    study.sensitivity = ReadSensitivitySpec(reader);
+  } else if (reader.Has("/sensitivity")) {
+    reader.AddIssue("/sensitivity", "only meaningful for kind sensitivity");
   }
   if (study.kind == StudyKind::kFeasibility) {
     // Its worst-case, sizing and boundary parts share the search section (read as sizing's, the
@@ -122,6 +136,12 @@ StudyJob Study::Job() const {
     case StudyKind::kSizing: return SizingJob{search_job};
     case StudyKind::kBoundary: return BoundaryJob();
     case StudyKind::kFeasibility: return FeasibilityJob{this};
+    case StudyKind::kReliability:
+      return ReliabilityJob{{seed, simulation, campaign.parameters, assumed_misalignment_follows_true},
+                            reliability};
+    case StudyKind::kSensitivity:
+      return SensitivityJob{{seed, simulation, campaign.parameters, assumed_misalignment_follows_true},
+                            sensitivity};
   }
   throw InternalError("Study::Job: unknown kind");
 }

@@ -31,6 +31,8 @@ struct Study {
   feasibility::FeasibilitySpec feasibility;     ///< feasibility only
   search::SearchSpec search;                ///< worstcase, design and sizing; boundary: its inner search
   boundary::BoundarySpec boundary;            ///< boundary only (boundary/boundary_settings.h)
+  ReliabilitySpec reliability;  ///< reliability only (study/probabilistic_spec.h)
+  SensitivitySpec sensitivity;  ///< sensitivity only
   /// No control/sdre/assumed_misalignment given: each case's controller believes its true one.
   bool assumed_misalignment_follows_true = true;
   /// A search kind (worstcase, design, sizing): its own search, not an inner one.
@@ -40,8 +42,13 @@ struct Study {
   /// The typed job of its kind, from the sections above (study/study_job.h). A feasibility job
   /// refers to this study, which must outlive it.
   StudyJob Job() const;
-  /// Reads a campaign section (montecarlo, sweep, feasibility's Monte Carlo part).
+  /// Reads a campaign section (montecarlo, sweep, feasibility's Monte Carlo part; reliability
+  /// and sensitivity its parameters only).
   bool IsCampaign() const { return InfoOf(kind).campaign; }
+  /// Kinds reliability and sensitivity: probabilities over the campaign's distributions.
+  bool IsProbabilistic() const {
+    return kind == StudyKind::kReliability || kind == StudyKind::kSensitivity;
+  }
 };
 
 /// Why `name` cannot be a study name, or "" when it can. A name becomes the default output folder

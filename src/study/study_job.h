@@ -11,6 +11,7 @@
 #include "scenario/simulation_spec.h"
 #include "search/search_settings.h"
 #include "search/worst_case.h"
+#include "study/probabilistic_spec.h"
 
 namespace tumbledock::study {
 
@@ -45,6 +46,23 @@ struct DesignJob : SearchJob {};
 /// Kind sizing: the wheel the worst case needs.
 struct SizingJob : SearchJob {};
 
+/// What the probabilistic kinds share: the base simulation and the uncertainty (the campaign's
+/// parameter distributions).
+struct ProbabilisticJob {
+  std::uint64_t seed = 1;
+  scenario::SimulationSpec simulation;
+  std::vector<analysis::ParameterDistribution> uncertainty;
+  bool assumed_misalignment_follows_true = true;
+};
+/// Kind reliability: P(quantity > threshold) by subset simulation, with a crude comparison.
+struct ReliabilityJob : ProbabilisticJob {
+  ReliabilitySpec reliability;
+};
+/// Kind sensitivity: Sobol' indices of run quantities.
+struct SensitivityJob : ProbabilisticJob {
+  SensitivitySpec sensitivity;
+};
+
 /// Kind feasibility: its parts are studies of their own kinds, bound from its sections when they
 /// run (study/feasibility_parts.h), so its job is the study itself.
 struct FeasibilityJob {
@@ -53,6 +71,7 @@ struct FeasibilityJob {
 
 /// One alternative per kind (boundary::BoundaryJob: kind boundary).
 using StudyJob = std::variant<SimulationJob, CampaignJob, WorstCaseJob, DesignJob, SizingJob,
-                              boundary::BoundaryJob, FeasibilityJob>;
+                              boundary::BoundaryJob, FeasibilityJob, ReliabilityJob,
+                              SensitivityJob>;
 
 }  // namespace tumbledock::study

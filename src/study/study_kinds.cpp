@@ -24,6 +24,10 @@ const std::vector<StudyKindInfo>& StudyKinds() {
        "the smallest wheel whose worst case captures without saturating"},
       {StudyKind::kBoundary,    "boundary",    false, true,  true,  false, true,  false,
        "the critical debris spin where the wheels begin to saturate"},
+      {StudyKind::kReliability, "reliability", true,  false, false, false, true,  false,
+       "the probability a run quantity exceeds a threshold (subset simulation, OpenTURNS)"},
+      {StudyKind::kSensitivity, "sensitivity", true,  false, false, false, true,  false,
+       "which uncertain inputs drive a run quantity (Sobol' indices, OpenTURNS)"},
   };
   // clang-format on
   return kinds;

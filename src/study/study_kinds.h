@@ -14,12 +14,12 @@ namespace tumbledock::study {
 /// other kinds; worstcase, design, sizing: NLopt searches over an uncertain set; boundary: where
 /// the wheels begin to saturate.
 enum class StudyKind { kSimulation, kMonteCarlo, kSweep, kFeasibility, kWorstCase, kDesign, kSizing,
-                       kBoundary };
+                       kBoundary, kReliability, kSensitivity };
 
 struct StudyKindInfo {
   StudyKind kind;
   const char* name;      ///< the value of /kind
-  bool campaign;         ///< reads /campaign
+  bool campaign;         ///< reads /campaign (reliability, sensitivity: its parameters only)
   bool search;           ///< reads /search (a search kind, or an inner search)
   bool boundary;         ///< reads /boundary
   bool feasibility;      ///< reads /feasibility
