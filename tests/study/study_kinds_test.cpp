@@ -29,13 +29,24 @@ json Section(const std::string& section) {
     return json::parse(R"({"coordinates": {"misalignment_mm": {"min": 0, "max": 1, "points": 2}},
                            "fit": {"model": "polynomial", "degree": 1, "cv_folds": 0}})");
   }
+  if (section == "reliability") return json::parse(R"({"samples_per_level": 100})");
+  if (section == "sensitivity") return json::parse(R"({"base_samples": 8})");
   return json::parse(R"({"requirements": {"capture_time_max_s": 600}})");
+}
+
+/// Every optional section a kind may read.
+const std::vector<std::string>& Sections() {
+  static const std::vector<std::string> s = {"campaign", "search", "boundary", "feasibility",
+                                             "reliability", "sensitivity"};
+  return s;
 }
 
 bool Reads(const StudyKindInfo& k, const std::string& section) {
   if (section == "campaign") return k.campaign;
   if (section == "search") return k.search;
   if (section == "boundary") return k.boundary;
+  if (section == "reliability") return k.kind == StudyKind::kReliability;
+  if (section == "sensitivity") return k.kind == StudyKind::kSensitivity;
   return k.feasibility;
 }
 
@@ -43,8 +54,11 @@ bool Reads(const StudyKindInfo& k, const std::string& section) {
 json StudyOf(const StudyKindInfo& k) {
   json doc{{"schema_version", 1}, {"kind", k.name}, {"name", std::string("kinds-") + k.name},
            {"actuators", {{"wheel_momentum_max_Nms", 1.0}}}};
-  for (const char* section : {"campaign", "search", "boundary", "feasibility"}) {
+  for (const std::string& section : Sections()) {
     if (Reads(k, section)) doc[section] = Section(section);
+  }
+  if (k.kind == StudyKind::kReliability || k.kind == StudyKind::kSensitivity) {
+    doc["campaign"].erase("cases");  // they draw their own samples
   }
   if (k.kind == StudyKind::kSweep) {
     doc["campaign"] = json::parse(R"({"grid": {"misalignment_mm": {"min": 0, "max": 1, "points": 2}}})");
@@ -92,6 +106,8 @@ std::size_t ExpectedJobIndex(StudyKind kind) {
     case StudyKind::kSizing: return 4;
     case StudyKind::kBoundary: return 5;
     case StudyKind::kFeasibility: return 6;
+    case StudyKind::kReliability: return 7;
+    case StudyKind::kSensitivity: return 8;
   }
   return std::variant_npos;
 }
@@ -114,12 +130,20 @@ TEST(StudyKinds, EachKindBindsToItsJobWithItsSections) {
     if (const auto* f = std::get_if<FeasibilityJob>(&job)) {
       EXPECT_EQ(f->study, &s);
     }
+    if (const auto* r = std::get_if<ReliabilityJob>(&job)) {
+      EXPECT_EQ(r->reliability.settings.samples_per_level, 100);  // Section("reliability")
+      EXPECT_EQ(r->uncertainty.size(), 1u);
+    }
+    if (const auto* v = std::get_if<SensitivityJob>(&job)) {
+      EXPECT_EQ(v->sensitivity.settings.base_samples, 8);  // Section("sensitivity")
+      EXPECT_EQ(v->uncertainty.size(), 1u);
+    }
   }
 }
 
 TEST(StudyKinds, ASectionTheKindDoesNotReadIsAnIssueAtItsPointer) {
   for (const StudyKindInfo& k : StudyKinds()) {
-    for (const char* section : {"campaign", "search", "boundary", "feasibility"}) {
+    for (const std::string& section : Sections()) {
       if (Reads(k, section)) continue;
       SCOPED_TRACE(std::string(k.name) + " with /" + section);
       json doc = StudyOf(k);
