@@ -103,6 +103,7 @@ std::vector<EvidenceRecord> Absorb(const search::SizingResult& z, PartOutcome* p
 std::vector<EvidenceRecord> Absorb(const boundary::BoundaryRun& run, PartOutcome* p,
                                    Composition* c) {
   c->out->boundary_simulations = run.simulations;
+  c->out->boundary = feasibility::SummariseBoundary(run, c->study.boundary);
   p->quality = feasibility::BoundaryQuality(run, {}, p->name);
   return {};
 }
@@ -213,6 +214,12 @@ feasibility::FeasibilityOutcome Run(const study::FeasibilityJob& job, const RunC
     p.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.parts.push_back(p);
   }
+  // What a remedy that narrows the mission is compared with.
+  const search::UncertainSet* set = s.resolved.contains("search") ? &s.search.uncertain : nullptr;
+  out.spin_max_deg_s =
+      feasibility::LargestValue("debris_spin_deg_s", set, s.campaign, s.simulation);
+  out.misalignment_max_mm =
+      feasibility::LargestValue("misalignment_mm", set, s.campaign, s.simulation);
   feasibility::Conclude(s.simulation, s.feasibility, s.search.sizing.margin,
                         s.assumed_misalignment_follows_true, &out);
   return out;

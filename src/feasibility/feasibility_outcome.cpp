@@ -3,7 +3,28 @@
 #include <algorithm>
 #include <sstream>
 
+#include "feasibility/verdict_sentence.h"
+
 namespace tumbledock::feasibility {
+namespace {
+
+const PartOutcome* FindPart(const std::vector<PartOutcome>& parts, const std::string& name) {
+  for (const PartOutcome& p : parts) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+/// "" when the part ran, else why it did not ("the boundary part was skipped: ...").
+std::string WhyNotRan(const std::vector<PartOutcome>& parts, const std::string& name) {
+  const PartOutcome* p = FindPart(parts, name);
+  if (p == nullptr) return "the study has no " + name + " part";
+  if (p->status == PartStatus::kRan) return "";
+  return "the " + name + " part " + (p->status == PartStatus::kSkipped ? "was skipped" : "failed") +
+         (p->message.empty() ? "" : ": " + p->message);
+}
+
+}  // namespace
 
 const char* ToString(PartStatus status) {
   switch (status) {
@@ -51,6 +72,43 @@ void Conclude(const scenario::SimulationSpec& simulation, const FeasibilitySpec&
     ++out->simulations;
   }
 
+  const std::string no_campaign = WhyNotRan(out->parts, "montecarlo");
+  out->success = EstimateSuccessProbability(out->evidence, "montecarlo", capacities,
+                                            no_campaign.empty(), no_campaign);
+
+  // The smallest wheel: the largest captured demands themselves, checked on the cases that set
+  // them (the torque's case only when it is another one).
+  RemedyInputs in;
+  const WheelRecommendation& w = out->wheel;
+  auto exact_check = [&](const EvidenceRecord& r) {
+    ++out->simulations;
+    return VerifyWheel(simulation, r.parameters, kExactWheelFactor * *w.required_wheel_momentum,
+                       w.required_wheel_torque
+                           ? std::optional<double>(kExactWheelFactor * *w.required_wheel_torque)
+                           : std::nullopt,
+                       assumed_misalignment_follows_true);
+  };
+  if (w.worst_captured && w.required_wheel_momentum) {
+    in.exact_wheel_momentum_case = exact_check(*w.worst_captured);
+    if (w.worst_torque_captured && w.torque_set_by != w.set_by) {
+      in.exact_wheel_torque_case = exact_check(*w.worst_torque_captured);
+    }
+  }
+  in.table = &out->table;
+  in.margin_required = feasibility.margin_required;
+  in.current = capacities;
+  in.wheel = &out->wheel;
+  in.boundary = out->boundary ? &*out->boundary : nullptr;
+  in.boundary_missing = out->boundary ? "" : WhyNotRan(out->parts, "boundary");
+  if (!out->boundary && in.boundary_missing.empty()) {
+    in.boundary_missing = "the boundary part ran but left no points";
+  }
+  in.thrust_lifted = !simulation.control.sdre.scale_into_limits ||
+                     simulation.control.mode != scenario::ControlMode::kSdre;
+  in.spin_max_deg_s = out->spin_max_deg_s;
+  in.misalignment_max_mm = out->misalignment_max_mm;
+  out->remedies = FindRemedies(in);
+
   out->margin_required = feasibility.margin_required;
   out->assessment = Assess(out->table.rows, out->margin_required);
   // Parts that ran or failed, by name (skipped parts have no quality).
@@ -73,6 +131,8 @@ void Conclude(const scenario::SimulationSpec& simulation, const FeasibilitySpec&
     for (const std::string& l : out->low_confidence) list += (list.empty() ? "" : ", ") + l;
     out->assessment.reason += "; low confidence: " + list;
   }
+  out->verdict_sentence = VerdictSentence(out->assessment.verdict, out->LowConfidence(),
+                                          out->success, out->drivers, out->remedies);
 }
 
 }  // namespace tumbledock::feasibility

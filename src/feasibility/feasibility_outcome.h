@@ -8,11 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "feasibility/boundary_summary.h"
+#include "feasibility/driver.h"
 #include "feasibility/evidence.h"
 #include "feasibility/feasibility_settings.h"
+#include "feasibility/mission_range.h"
 #include "feasibility/quality.h"
+#include "feasibility/remedies.h"
 #include "feasibility/requirement_table.h"
 #include "feasibility/requirements.h"
+#include "feasibility/success_probability.h"
 #include "feasibility/wheel_recommendation.h"
 #include "feasibility/wheel_verification.h"
 #include "scenario/simulation_spec.h"
@@ -48,6 +53,17 @@ struct FeasibilityOutcome {
   Assessment assessment;                 ///< verdict; its reason ends with the recommendation
   double margin_required = 0.0;
   std::vector<std::string> low_confidence;  ///< "part (reasons)" of each part with low quality
+  /// Set by the composition before Conclude: the boundary part's points (none: it did not run),
+  /// the study's largest spin and misalignment (what a restriction is compared with), the
+  /// sensitivity part's drivers (empty: none ran).
+  std::optional<BoundarySummary> boundary;
+  MissionMaximum spin_max_deg_s, misalignment_max_mm;
+  std::vector<Driver> drivers;
+  /// Set by Conclude: P(success) over the Monte Carlo cases, the remedies (their checks are
+  /// among `simulations`) and the verdict sentence (feasibility/verdict_sentence.h).
+  SuccessProbability success;
+  Remedies remedies;
+  std::string verdict_sentence;
   long simulations = 0;           ///< every simulation of the study
   long boundary_simulations = 0;  ///< of them, the boundary's (not evidence)
   bool LowConfidence() const { return !low_confidence.empty(); }
@@ -55,7 +71,9 @@ struct FeasibilityOutcome {
 
 /// What the evidence says: the requirement table against the mission's capacities, the wheel
 /// (margin × the largest captured demand, verified by re-simulating the case that set it), the
-/// verdict and, from the parts' quality, its confidence. Fills every field after `evidence`.
+/// probability of success, the remedies (the exact wheel re-simulated), the verdict with, from
+/// the parts' quality, its confidence, and the verdict sentence. Fills every field it documents
+/// as set by Conclude.
 void Conclude(const scenario::SimulationSpec& simulation, const FeasibilitySpec& feasibility,
               double sizing_margin, bool assumed_misalignment_follows_true,
               FeasibilityOutcome* outcome);

@@ -19,6 +19,7 @@ WheelRecommendation RecommendWheel(const std::vector<EvidenceRecord>& evidence, 
         (!w.required_wheel_torque || *r.peak_wheel_torque > *w.required_wheel_torque)) {
       w.required_wheel_torque = r.peak_wheel_torque;
       w.torque_set_by = r.label;
+      w.worst_torque_captured = r;
     }
   }
   if (w.required_wheel_momentum) w.recommended_wheel_momentum = margin * *w.required_wheel_momentum;

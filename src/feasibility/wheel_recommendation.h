@@ -28,6 +28,7 @@ struct WheelRecommendation {
   std::string set_by;                               ///< label of the worst captured record
   std::string torque_set_by;
   std::optional<EvidenceRecord> worst_captured;     ///< the record set_by names
+  std::optional<EvidenceRecord> worst_torque_captured;  ///< the record torque_set_by names
   long captured_records = 0;                        ///< records the maximum is taken over
   bool Available() const { return recommended_wheel_momentum.has_value(); }
 };

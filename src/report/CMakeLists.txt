@@ -14,7 +14,7 @@ add_custom_target(tumbledock_git_commit
 
 tumbledock_add_library(report
   SOURCES provenance.cpp report_writer.cpp simulation_output.cpp campaign_output.cpp gnuplot.cpp
-    html_report.cpp html_text.cpp html_sections.cpp html_figures.cpp boundary_output.cpp
+    html_report.cpp html_text.cpp html_sections.cpp html_feasibility.cpp html_figures.cpp boundary_output.cpp
     boundary_figures.cpp boundary_report.cpp boundary_check_output.cpp search_output.cpp
     feasibility_output.cpp feasibility_part_summary.cpp controller_weights_output.cpp
   DEPS tumbledock::schema tumbledock::study tumbledock::feasibility tumbledock::boundary tumbledock::search

@@ -58,6 +58,17 @@ json RecommendationJson(const feasibility::WheelRecommendation& w,
   return j;
 }
 
+/// result.drivers: the sensitivity part's ranking (empty when none ran).
+json DriversJson(const std::vector<feasibility::Driver>& drivers) {
+  json list = json::array();
+  for (const feasibility::Driver& d : drivers) {
+    list.push_back({{"name", d.name},
+                    {"total_index", d.total_index},
+                    {"first_index", analysis::ValueOrNull(d.first_index)}});
+  }
+  return list;
+}
+
 /// result.parts.<name>: what the part did, its quality and key numbers.
 json PartJson(const feasibility::PartOutcome& p) {
   json entry{{"kind", p.kind},
@@ -97,7 +108,8 @@ Written WriteOutputs(const OutputTarget& target, const study::FeasibilityJob& jo
   json parts = json::object();
   for (const feasibility::PartOutcome& p : o.parts) parts[p.name] = PartJson(p);
   Written out;
-  out.result = json{{"verdict", feasibility::ToString(o.assessment.verdict)},
+  out.result = json{{"verdict_sentence", o.verdict_sentence},
+                    {"verdict", feasibility::ToString(o.assessment.verdict)},
                     {"verdict_reason", o.assessment.reason},
                     {"confidence", o.LowConfidence() ? "low" : "normal"},
                     {"confidence_reason", o.LowConfidence() ? "quality low in: " + low
@@ -109,6 +121,9 @@ Written WriteOutputs(const OutputTarget& target, const study::FeasibilityJob& jo
                     {"requirements", requirements},
                     {"not_captured", o.table.not_captured.ToJson()},
                     {"wheel_recommendation", RecommendationJson(o.wheel, o.verification)},
+                    {"probability_of_success", o.success.ToJson()},
+                    {"remedies", o.remedies.ToJson()},
+                    {"drivers", DriversJson(o.drivers)},
                     {"evidence", EvidenceSummary(o.evidence, o.boundary_simulations)},
                     {"parts", parts},
                     {"simulations", o.simulations},

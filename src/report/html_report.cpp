@@ -28,6 +28,8 @@ body{font-family:"DejaVu Sans",Arial,sans-serif;max-width:1100px;margin:2em auto
 color:#222;line-height:1.4}
 h1{margin-bottom:.2em}h2{border-bottom:2px solid #ccc;padding-bottom:.2em;margin-top:1.6em}
 .subtitle{color:#555;margin-top:0}
+.headline{font-size:1.15em;font-weight:bold;background:#f0f0f0;border-left:6px solid #555;
+padding:.5em .8em;margin:0 0 .5em}
 .verdict{font-size:1.6em;font-weight:bold;padding:.6em 1em;border-radius:6px;margin:1em 0}
 .verdict small{display:block;font-size:.55em;font-weight:normal;margin-top:.3em}
 .feasible{background:#d9f2d9;border:2px solid #1a9641}
@@ -55,8 +57,9 @@ std::string RenderHtmlReport(const json& report, const std::string& directory) {
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
       HtmlEscape(name + " — tumbledock " + kind + " report") + "</title>\n<style>" + kCss +
-      "</style>\n</head>\n<body>\n<h1>" + HtmlEscape(name) + "</h1>\n<p class=\"subtitle\">tumbledock " +
-      HtmlEscape(kind) + " report</p>\n";
+      "</style>\n</head>\n<body>\n" + internal::VerdictSentence(result) + "<h1>" +
+      HtmlEscape(name) + "</h1>\n<p class=\"subtitle\">tumbledock " + HtmlEscape(kind) +
+      " report</p>\n";
   if (study.is_object() && study.contains("description") &&
       !study["description"].get<std::string>().empty()) {
     html += "<p>" + Esc(study["description"]) + "</p>\n";
@@ -64,6 +67,8 @@ std::string RenderHtmlReport(const json& report, const std::string& directory) {
   html += internal::VerdictSection(result);
   html += internal::DiagnosisLine(result);
   html += internal::RequirementTable(result);
+  html += internal::SuccessProbability(result);
+  html += internal::RemediesTable(result);
   html += internal::WheelRecommendation(result);
 
   // Key numbers: the parts of a composite report one by one, else the result itself.

@@ -4,6 +4,8 @@
 ///  * html_text.cpp — a report value as text, units from keys, the key-numbers table;
 ///  * html_sections.cpp — the verdict, requirement, wheel, quality, assumptions and provenance
 ///    sections;
+///  * html_feasibility.cpp — a feasibility report's verdict sentence, probability of success and
+///    remedies table;
 ///  * html_figures.cpp — the PNG figures embedded as data URIs, with their captions.
 /// Every function returns HTML with the report's text escaped (HtmlEscape).
 #include <nlohmann/json.hpp>
@@ -21,6 +23,10 @@ std::string Esc(const nlohmann::json& value);
 std::string NumbersTable(const nlohmann::json& object);
 
 std::string VerdictSection(const nlohmann::json& result);
+/// The verdict sentence (result.verdict_sentence) as the page's first line; "" without one.
+std::string VerdictSentence(const nlohmann::json& result);
+std::string SuccessProbability(const nlohmann::json& result);
+std::string RemediesTable(const nlohmann::json& result);
 std::string RequirementTable(const nlohmann::json& result);
 std::string WheelRecommendation(const nlohmann::json& result);
 /// Why it did not capture, one line: a simulation's diagnosis message, a campaign's reason_text,
