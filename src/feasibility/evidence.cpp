@@ -93,7 +93,10 @@ EvidenceRecord FromCampaignRecord(const json& record, const std::string& source,
   r.label = source + " case " + record.value("index", json(-1)).dump();
   r.parameters = record.value("parameters", json::object());
   r.status = record.value("status", std::string(""));
-  const json metrics = record.value("metrics", json::object());
+  // An error record (analysis/campaign.h: the case threw) has "metrics": null.
+  const json metrics = record.contains("metrics") && record["metrics"].is_object()
+                           ? record["metrics"]
+                           : json::object();
   FillFromMetrics(metrics, box_envelope, &r);
   r.riccati_failures = metrics.value("riccati_failures", 0L);
   if (!r.captured) r.diagnosis_reason = analysis::DiagnosisReasonOf(metrics);

@@ -11,3 +11,7 @@ add_dependencies(feasibility_property_test tumbledock)
 # Why non-capturing evidence did not capture, aggregated (real nominal runs, ≈ 0.3 s).
 tumbledock_add_test(feasibility_diagnosis_aggregation_test SOURCES diagnosis_aggregation_test.cpp
   DEPS tumbledock::feasibility tumbledock::test_support)
+# Probability of success, the remedies table and the verdict sentence (no simulation).
+tumbledock_add_test(feasibility_success_probability_test SOURCES success_probability_test.cpp
+  DEPS tumbledock::feasibility)
+tumbledock_add_test(feasibility_remedies_test SOURCES remedies_test.cpp DEPS tumbledock::feasibility)
