@@ -82,6 +82,7 @@ void Conclude(const scenario::SimulationSpec& simulation, const FeasibilitySpec&
   const WheelRecommendation& w = out->wheel;
   auto exact_check = [&](const EvidenceRecord& r) {
     ++out->simulations;
+    ++out->remedy_simulations;
     return VerifyWheel(simulation, r.parameters, kExactWheelFactor * *w.required_wheel_momentum,
                        w.required_wheel_torque
                            ? std::optional<double>(kExactWheelFactor * *w.required_wheel_torque)

@@ -65,6 +65,7 @@ struct FeasibilityOutcome {
   Remedies remedies;
   std::string verdict_sentence;
   long simulations = 0;           ///< every simulation of the study
+  long remedy_simulations = 0;    ///< of them, the exact wheel's checks (remedies.h)
   long boundary_simulations = 0;  ///< of them, the boundary's (not evidence)
   bool LowConfidence() const { return !low_confidence.empty(); }
 };

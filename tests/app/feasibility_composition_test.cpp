@@ -4,6 +4,7 @@
 // requirement rules applied to the evidence again.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 
@@ -142,7 +143,35 @@ TEST(FeasibilityComposition, EvidenceIsEveryRunOfThePartsThatRan) {
   const json report = schema::ReadJsonFile((c.dir / "report.json").string());
   EXPECT_EQ(report["result"]["evidence"]["records"].get<long>(), static_cast<long>(o.evidence.size()));
   EXPECT_EQ(report["result"]["verdict"], feasibility::ToString(o.assessment.verdict));
-  EXPECT_EQ(o.simulations, static_cast<long>(o.evidence.size()) + (o.verification ? 1 : 0));
+  EXPECT_EQ(o.simulations, static_cast<long>(o.evidence.size()) + (o.verification ? 1 : 0) +
+                               o.remedy_simulations);
+  EXPECT_GE(o.remedy_simulations, o.wheel.Available() ? 1 : 0);
+
+  // P(success) over the campaign's journal, the rule applied here to its lines: captured in
+  // time and every peak within the mission's limits (no delta-v budget in this study).
+  long successes = 0;
+  for (const json& line : ReadLines(c.dir / "montecarlo" / "cases.jsonl")) {
+    const json& m = line["metrics"];
+    successes += m.is_object() && m["captured"] == true && m["capture_time_s"] <= 185.0 &&
+                 m["peak_wheel_momentum"] <= 1.0 && m["peak_wheel_torque"] <= 1.0 &&
+                 m["peak_thrust"] <= 50.0;
+  }
+  const json& p = report["result"]["probability_of_success"];
+  EXPECT_EQ(p["cases"], static_cast<long>(cases));
+  EXPECT_EQ(p["successes"], successes);
+  EXPECT_EQ(p["source"], "montecarlo");
+  // The remedies: every row present; the skipped boundary's rows null with its reason.
+  const json& rows = report["result"]["remedies"]["rows"];
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_TRUE(rows[2]["value"].is_null());
+  EXPECT_EQ(rows[2]["reason"], "the boundary part was skipped: disabled in /feasibility/parts");
+  // The verdict sentence starts with the verdict and says there are no drivers.
+  const std::string sentence = report["result"]["verdict_sentence"];
+  EXPECT_EQ(sentence, o.verdict_sentence);
+  std::string verdict = feasibility::ToString(o.assessment.verdict);
+  verdict[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(verdict[0])));
+  EXPECT_EQ(sentence.rfind(verdict + " (", 0), 0u) << sentence;
+  EXPECT_NE(sentence.find("drivers: not analysed (no sensitivity part)"), std::string::npos);
 }
 
 TEST(FeasibilityComposition, APartWithoutItsSectionIsSkippedNamedAndNotJudged) {
