@@ -64,5 +64,35 @@ TEST(RenderHtmlReport, VerdictFirstEscapedAndSelfContained) {
             std::string::npos);
 }
 
+TEST(RenderHtmlReport, VerdictSentenceFirstThenProbabilityAndRemedies) {
+  nlohmann::json report = MinimalReport();
+  nlohmann::json& r = report["result"];
+  r["verdict_sentence"] = "Marginal (normal confidence): P(success) = 0.5 <x>";
+  r["probability_of_success"] = {
+      {"estimate", 0.5}, {"lower_95", 0.29}, {"upper_95", 0.71},
+      {"successes", 12}, {"cases", 24},      {"failures_by_cause", {{"wheel_momentum", 12}}}};
+  r["remedies"] = {{"cheapest", "debris_spin_max"},
+                   {"cheapest_text", "debris spin at most 6 deg/s (now 8)"},
+                   {"rows",
+                    {{{"remedy", "debris_spin_max"}, {"value", 6.0}, {"unit", "deg/s"}},
+                     {{"remedy", "misalignment_max"},
+                      {"value", nullptr},
+                      {"found_by", "the boundary part was skipped"}}}}};
+  const std::string html = RenderHtmlReport(report, "/nonexistent-dir");
+  // The sentence is the page's first line, escaped; the probability and remedies follow the
+  // requirements.
+  const std::size_t sentence = html.find("id=\"verdict-sentence\"");
+  ASSERT_NE(sentence, std::string::npos);
+  EXPECT_LT(sentence, html.find("<h1>"));
+  EXPECT_NE(html.find("P(success) = 0.5 &lt;x&gt;"), std::string::npos);
+  EXPECT_LT(html.find("<h2>Requirements</h2>"), html.find("<h2>Probability of success</h2>"));
+  EXPECT_LT(html.find("<h2>Probability of success</h2>"), html.find("id=\"remedies\""));
+  EXPECT_NE(html.find("12 of 24 Monte Carlo cases"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"good\"><td>debris_spin_max"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"warn\"><td>misalignment_max"), std::string::npos);
+  EXPECT_NE(html.find("Cheapest remedy: <b>debris spin at most 6 deg/s (now 8)</b>"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace tumbledock::report
