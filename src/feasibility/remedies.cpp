@@ -108,7 +108,7 @@ Remedy SpinRow(const RemedyInputs& in) {
   if (in.boundary == nullptr) {
     r.reason = in.boundary_missing;
     r.found_by = r.reason;
-    r.verification = "no boundary: " + in.boundary_missing;
+    r.verification = "nothing to check (no value)";
     return r;
   }
   const BoundarySummary& b = *in.boundary;
@@ -133,7 +133,7 @@ Remedy SpinRow(const RemedyInputs& in) {
   if (lowest == nullptr) {
     r.reason = "no critical spin among " + scope + " (" + std::to_string(within) + " points)";
     r.found_by = r.reason;
-    r.verification = r.reason;
+    r.verification = "nothing to check (no value)";
     return r;
   }
   r.value = lowest->critical_spin_deg_s;
@@ -165,7 +165,7 @@ Remedy MisalignmentRow(const RemedyInputs& in) {
   auto none = [&r](const std::string& why) {
     r.reason = why;
     r.found_by = why;
-    r.verification = why;
+    r.verification = "nothing to check (no value)";
     return r;
   };
   if (in.boundary == nullptr) return none(in.boundary_missing);
