@@ -30,7 +30,10 @@ std::vector<std::string> SobolEstimatorNames();
 
 struct SensitivitySettings {
   long base_samples = 256;  ///< N; the design has N(D + 2) points
-  SobolEstimator estimator = SobolEstimator::kSaltelli;
+  /// Martinez by default: its indices are correlation coefficients, so they stay in [−1, 1] at the
+  /// small N a feasibility study affords (Saltelli's first-order index came out at 1.17 for a
+  /// total of 0.79 at N = 64 on the CubeSat study); all four agree on Ishigami at N = 20000.
+  SobolEstimator estimator = SobolEstimator::kMartinez;
   long bootstrap = 200;     ///< bootstrap resamples of the intervals
   double confidence = 0.95; ///< the intervals' level
 };

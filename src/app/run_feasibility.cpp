@@ -99,6 +99,28 @@ std::vector<EvidenceRecord> Absorb(const search::SizingResult& z, PartOutcome* p
   return records;
 }
 
+/// The sensitivity part's runs keep only its outputs: counted, not evidence. Its total indices of
+/// the first output (the peak demanded wheel momentum) rank the study's drivers.
+std::vector<EvidenceRecord> Absorb(const analysis::SensitivityResult& r, PartOutcome* p,
+                                   Composition* c) {
+  c->out->sensitivity_simulations = r.simulations;
+  if (!r.outputs.empty() && r.outputs.front().defined) {
+    const analysis::OutputSensitivity& o = r.outputs.front();
+    for (std::size_t j = 0; j < r.inputs.size(); ++j) {
+      c->out->drivers.push_back({r.inputs[j], o.total[j].value, o.first[j].value});
+    }
+  } else {
+    p->quality.Low("the wheel-momentum demand did not vary: no drivers");
+  }
+  for (const analysis::OutputSensitivity& o : r.outputs) {
+    if (o.non_finite > 0) {
+      p->quality.Low(std::to_string(o.non_finite) + " runs without a value of " + o.output +
+                     " (numerical failures) took its largest value");
+    }
+  }
+  return {};
+}
+
 /// The boundary's runs are not evidence (feasibility/evidence.h): counted only.
 std::vector<EvidenceRecord> Absorb(const boundary::BoundaryRun& run, PartOutcome* p,
                                    Composition* c) {
@@ -117,6 +139,9 @@ std::vector<EvidenceRecord> Absorb(const Outcome&, PartOutcome*, Composition*) {
 /// record.
 long Simulations(const search::SizingResult& z, const std::vector<EvidenceRecord>&) { return z.simulations; }
 long Simulations(const boundary::BoundaryRun& run, const std::vector<EvidenceRecord>&) { return run.simulations; }
+long Simulations(const analysis::SensitivityResult& r, const std::vector<EvidenceRecord>&) {
+  return r.simulations;
+}
 template <class Outcome>
 long Simulations(const Outcome&, const std::vector<EvidenceRecord>& records) {
   return static_cast<long>(records.size());

@@ -67,6 +67,7 @@ struct FeasibilityOutcome {
   long simulations = 0;           ///< every simulation of the study
   long remedy_simulations = 0;    ///< of them, the exact wheel's checks (remedies.h)
   long boundary_simulations = 0;  ///< of them, the boundary's (not evidence)
+  long sensitivity_simulations = 0;  ///< of them, the sensitivity part's (not evidence)
   bool LowConfidence() const { return !low_confidence.empty(); }
 };
 

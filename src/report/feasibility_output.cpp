@@ -14,7 +14,8 @@ using feasibility::EvidenceRecord;
 using nlohmann::json;
 
 /// result.evidence: what the body of evidence holds, per source, and what it leaves out.
-json EvidenceSummary(const std::vector<EvidenceRecord>& evidence, long boundary_simulations) {
+json EvidenceSummary(const std::vector<EvidenceRecord>& evidence, long boundary_simulations,
+                     long sensitivity_simulations) {
   json by_source = json::object();
   long captured = 0;
   for (const EvidenceRecord& r : evidence) {
@@ -29,6 +30,11 @@ json EvidenceSummary(const std::vector<EvidenceRecord>& evidence, long boundary_
     not_used["boundary"] = std::to_string(boundary_simulations) +
                            " simulations: at spins outside the mission's set, envelope on, stopped "
                            "at the first saturation, no capture outcome recorded";
+  }
+  if (sensitivity_simulations > 0) {
+    not_used["sensitivity"] = std::to_string(sensitivity_simulations) +
+                              " simulations: the Sobol' design keeps only the indices' outputs "
+                              "(peak demand, capture time), not a record of each run";
   }
   return json{{"records", static_cast<long>(evidence.size())},
               {"captured", captured},
@@ -124,7 +130,8 @@ Written WriteOutputs(const OutputTarget& target, const study::FeasibilityJob& jo
                     {"probability_of_success", o.success.ToJson()},
                     {"remedies", o.remedies.ToJson()},
                     {"drivers", DriversJson(o.drivers)},
-                    {"evidence", EvidenceSummary(o.evidence, o.boundary_simulations)},
+                    {"evidence", EvidenceSummary(o.evidence, o.boundary_simulations,
+                                                 o.sensitivity_simulations)},
                     {"parts", parts},
                     {"simulations", o.simulations},
                     {"units", {{"margin_required", "-"}, {"wall_time_s", "s"}}},

@@ -1,5 +1,6 @@
 // The key numbers of each part for the composite feasibility report (report/feasibility_output.h).
 #include <algorithm>
+#include <cstdio>
 
 #include "report/feasibility_output.h"
 
@@ -48,6 +49,22 @@ json SizingSummary(const json& r) {
               {"note", "the sizing search's own worst point, which need not capture; the "
                        "study's recommendation is result.wheel_recommendation (all captured "
                        "demands of the run)"}};
+}
+
+json SensitivitySummary(const json& r) {
+  json out{{"simulations", r["simulations"]},
+           {"estimator", r["estimator"]},
+           {"base_samples", r["base_samples"]}};
+  // The two largest total indices of each output, as "input: S_T (S_1)".
+  for (const json& d : r["drivers"]) {
+    const std::string key = "driver_of_" + d["output"].get<std::string>();
+    char text[160];
+    std::snprintf(text, sizeof text, "%s: S_T %.2f (S_1 %.2f)", d["input"].get<std::string>().c_str(),
+                  d["total"].get<double>(), d["first"].get<double>());
+    if (!out.contains(key)) out[key] = json::array();
+    out[key].push_back(text);
+  }
+  return out;
 }
 
 json BoundarySummary(const json& r) {
@@ -104,6 +121,7 @@ json PartSummary(const std::string& kind, const json& result) {
   if (kind == "worstcase") return WorstCaseSummary(result);
   if (kind == "sizing") return SizingSummary(result);
   if (kind == "boundary") return BoundarySummary(result);
+  if (kind == "sensitivity") return SensitivitySummary(result);
   return json::object();
 }
 

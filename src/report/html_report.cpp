@@ -74,7 +74,8 @@ std::string RenderHtmlReport(const json& report, const std::string& directory) {
   // Key numbers: the parts of a composite report one by one, else the result itself.
   if (result.contains("parts") && result["parts"].is_object()) {
     // The order a reader follows (JSON objects are sorted): nominal first, sizing last.
-    std::vector<std::string> order = {"nominal", "montecarlo", "worstcase", "boundary", "sizing"};
+    std::vector<std::string> order = {"nominal", "montecarlo", "sensitivity", "worstcase",
+                                      "boundary", "sizing"};
     for (auto it = result["parts"].begin(); it != result["parts"].end(); ++it) {
       if (std::find(order.begin(), order.end(), it.key()) == order.end()) order.push_back(it.key());
     }

@@ -11,7 +11,8 @@ using nlohmann::json;
 
 /// The sections each part's kind reads besides the base simulation sections.
 const std::vector<std::string>& ComposedSections() {
-  static const std::vector<std::string> kSections = {"campaign", "search", "boundary"};
+  static const std::vector<std::string> kSections = {"campaign", "search", "boundary",
+                                                      "sensitivity"};
   return kSections;
 }
 
@@ -29,6 +30,12 @@ std::vector<FeasibilityPart> FeasibilityParts(const Study& s) {
        "Monte Carlo over the uncertainty (the campaign section), limits lifted as for the "
        "nominal docking: the spread of the demands and the cases that set them.",
        p.montecarlo, true, {"campaign"}},
+      {"sensitivity", "sensitivity",
+       "Sobol' first-order and total indices of the peak demanded wheel momentum and the capture "
+       "time over the campaign's distributions (limits lifted, OpenTURNS pick-freeze design with "
+       "bootstrap intervals): which uncertain inputs drive the demand. Its runs are counted, not "
+       "evidence.",
+       p.sensitivity, true, {"campaign", "sensitivity"}},
       {"worstcase", "worstcase",
        "NLopt worst-case search over the search section's uncertain set, limits lifted, started "
        "from the Monte Carlo's worst cases over the same set (warm starts): the largest demanded "
@@ -48,6 +55,7 @@ std::vector<FeasibilityPart> FeasibilityParts(const Study& s) {
 
 std::string MissingSection(const Study& s, const FeasibilityPart& part) {
   for (const std::string& section : part.sections) {
+    if (section == "sensitivity") continue;  // optional: PartStudyJson supplies the defaults
     if (!s.resolved.contains(section)) return section;
   }
   return "";
@@ -65,6 +73,14 @@ json PartStudyJson(const Study& s, const std::string& part, const std::string& k
   for (const FeasibilityPart& p : parts) if (p.name == part) keep = p.sections;
   for (const std::string& section : ComposedSections()) {
     if (std::find(keep.begin(), keep.end(), section) == keep.end()) doc.erase(section);
+  }
+  // The sensitivity part draws its own samples from the campaign's distributions.
+  if (kind == "sensitivity") {
+    doc["campaign"].erase("cases");
+    doc["campaign"].erase("sampling");
+    if (!doc.contains("sensitivity")) {
+      doc["sensitivity"] = {{"base_samples", feasibility::kFeasibilitySensitivitySamples}};
+    }
   }
   // Only the sizing part reads the sizing settings of the shared search section, and only the
   // searches over the whole set start from its points (the boundary fixes the spin).

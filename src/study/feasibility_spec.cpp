@@ -22,6 +22,7 @@ feasibility::FeasibilitySpec ReadFeasibilitySpec(StudyReader& r, double duration
   spec.margin_required = r.Number("/feasibility/requirements/margin_required",
                                   spec.margin_required, Bounds{0.0, std::nullopt, 0.99});
   spec.parts.montecarlo = r.Boolean("/feasibility/parts/montecarlo", spec.parts.montecarlo);
+  spec.parts.sensitivity = r.Boolean("/feasibility/parts/sensitivity", spec.parts.sensitivity);
   spec.parts.worstcase = r.Boolean("/feasibility/parts/worstcase", spec.parts.worstcase);
   spec.parts.boundary = r.Boolean("/feasibility/parts/boundary", spec.parts.boundary);
   spec.parts.sizing = r.Boolean("/feasibility/parts/sizing", spec.parts.sizing);

@@ -9,7 +9,7 @@
 ///     "conditional_probability": 0.1, "proposal_range": 2, "max_levels": 8,
 ///     "crude_comparison": true, "failure_points": 5}
 ///   "sensitivity": {"outputs": ["peak_wheel_momentum_Nms", "capture_time_s"],
-///     "base_samples": 128, "estimator": "saltelli", "bootstrap": 200, "confidence": 0.95}
+///     "base_samples": 128, "estimator": "martinez", "bootstrap": 200, "confidence": 0.95}
 #include <vector>
 
 #include "analysis/reliability.h"

@@ -60,10 +60,12 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   } else if (reader.Has("/reliability")) {
     reader.AddIssue("/reliability", "only meaningful for kind reliability");
   }
-  if (study.kind == StudyKind::kSensitivity) {
+  if (study.kind == StudyKind::kSensitivity ||
+      (study.kind == StudyKind::kFeasibility && reader.Has("/sensitivity"))) {
+    // A feasibility's sensitivity part reads it (study/feasibility_parts.cpp); checked here.
     study.sensitivity = ReadSensitivitySpec(reader);
   } else if (reader.Has("/sensitivity")) {
-    reader.AddIssue("/sensitivity", "only meaningful for kind sensitivity");
+    reader.AddIssue("/sensitivity", "only meaningful for kinds sensitivity and feasibility");
   }
   if (study.kind == StudyKind::kFeasibility) {
     // Its worst-case, sizing and boundary parts share the search section (read as sizing's, the

@@ -144,7 +144,7 @@ TEST(FeasibilityComposition, EvidenceIsEveryRunOfThePartsThatRan) {
   EXPECT_EQ(report["result"]["evidence"]["records"].get<long>(), static_cast<long>(o.evidence.size()));
   EXPECT_EQ(report["result"]["verdict"], feasibility::ToString(o.assessment.verdict));
   EXPECT_EQ(o.simulations, static_cast<long>(o.evidence.size()) + (o.verification ? 1 : 0) +
-                               o.remedy_simulations);
+                               o.remedy_simulations + o.sensitivity_simulations);
   EXPECT_GE(o.remedy_simulations, o.wheel.Available() ? 1 : 0);
 
   // P(success) over the campaign's journal, the rule applied here to its lines: captured in
@@ -165,13 +165,23 @@ TEST(FeasibilityComposition, EvidenceIsEveryRunOfThePartsThatRan) {
   ASSERT_EQ(rows.size(), 6u);
   EXPECT_TRUE(rows[2]["value"].is_null());
   EXPECT_EQ(rows[2]["reason"], "the boundary part was skipped: disabled in /feasibility/parts");
-  // The verdict sentence starts with the verdict and says there are no drivers.
+  // The verdict sentence starts with the verdict and names the sensitivity part's main driver.
   const std::string sentence = report["result"]["verdict_sentence"];
   EXPECT_EQ(sentence, o.verdict_sentence);
   std::string verdict = feasibility::ToString(o.assessment.verdict);
   verdict[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(verdict[0])));
   EXPECT_EQ(sentence.rfind(verdict + " (", 0), 0u) << sentence;
-  EXPECT_NE(sentence.find("drivers: not analysed (no sensitivity part)"), std::string::npos);
+  ASSERT_EQ(Part(o, "sensitivity").status, feasibility::PartStatus::kRan)
+      << Part(o, "sensitivity").message;
+  const json sensitivity = schema::ReadJsonFile((c.dir / "sensitivity" / "report.json").string());
+  EXPECT_EQ(o.sensitivity_simulations, sensitivity["result"]["simulations"].get<long>());
+  // Its runs are N(D + 2) for the campaign's D uncertain coordinates, none of them evidence.
+  EXPECT_EQ(o.sensitivity_simulations,
+            feasibility::kFeasibilitySensitivitySamples *
+                static_cast<long>(sensitivity["result"]["inputs"].size() + 2));
+  EXPECT_EQ(o.drivers.size(), sensitivity["result"]["inputs"].size());
+  const std::string top = sensitivity["result"]["drivers"][0]["input"];
+  EXPECT_NE(sentence.find("main drivers: " + top + " (S_T "), std::string::npos) << sentence;
 }
 
 TEST(FeasibilityComposition, APartWithoutItsSectionIsSkippedNamedAndNotJudged) {

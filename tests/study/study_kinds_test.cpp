@@ -46,7 +46,9 @@ bool Reads(const StudyKindInfo& k, const std::string& section) {
   if (section == "search") return k.search;
   if (section == "boundary") return k.boundary;
   if (section == "reliability") return k.kind == StudyKind::kReliability;
-  if (section == "sensitivity") return k.kind == StudyKind::kSensitivity;
+  if (section == "sensitivity") {
+    return k.kind == StudyKind::kSensitivity || k.kind == StudyKind::kFeasibility;
+  }
   return k.feasibility;
 }
 
