@@ -67,8 +67,14 @@ std::vector<FailurePoint> MostLikely(const OT::Sample& z, const OT::Sample& y, i
   // Stable: equal distances keep the sample's order (deterministic).
   std::stable_sort(points.begin(), points.end(),
                    [](const FailurePoint& a, const FailurePoint& b) { return a.distance < b.distance; });
-  if (points.size() > static_cast<std::size_t>(count)) points.resize(static_cast<std::size_t>(count));
-  return points;
+  // A chain that rejects its proposal stays put: the same point appears several times; keep one.
+  std::vector<FailurePoint> distinct;
+  for (FailurePoint& p : points) {
+    if (distinct.size() == static_cast<std::size_t>(count)) break;
+    if (!distinct.empty() && distinct.back().u == p.u) continue;
+    distinct.push_back(std::move(p));
+  }
+  return distinct;
 }
 
 }  // namespace

@@ -13,9 +13,9 @@
 /// spread over repetitions (tests/analysis/reliability_test.cpp). Cost ≈ N·(1 + (1 − p₀)·(L − 1))
 /// evaluations for L levels, against ≈ (1 − P_f)/(P_f·CV²) for crude sampling at the same CV.
 ///
-/// Most likely failure points: the final level's samples in the failure domain nearest the origin
-/// of the standard normal space (the largest joint density; the nearest approximates the FORM
-/// design point), with their distance β = |z|.
+/// Most likely failure points: the final level's distinct samples in the failure domain nearest the
+/// origin of the standard normal space (the largest joint density; the nearest approximates the
+/// FORM design point), with their distance β = |z|.
 ///
 /// A model value that is not finite (a run that failed numerically) counts as exceeding any
 /// threshold: it is given the value kFailureValue and counted (non_finite).

@@ -43,7 +43,8 @@ std::string ExceedancePlot(const std::string& dir, const std::string& title,
   std::ostringstream gp;
   gp << GnuplotPreamble("the exceedance curve of subset simulation")
      << "set output 'exceedance.png'\nset logscale y\nset format y '10^{%L}'\n"
-     << "set key top right box opaque\n"
+     << "set key bottom left box opaque\n"
+     << "set offsets graph 0.05, graph 0.12, 0, 0\n"
      << GnuplotTitle(title + ": P(" + quantity + " > t), subset simulation levels")
      << "set xlabel " << GnuplotLiteral(quantity + " threshold t") << " noenhanced\n"
      << "set ylabel 'P(q > t)'\n"

@@ -65,6 +65,10 @@ TEST(SubsetSimulation, LinearLimitStateMatchesPhiOfMinusBeta) {
     EXPECT_GE(r.most_likely_failures.front().distance, beta - 1e-9);
     EXPECT_LT(r.most_likely_failures.front().distance, beta + 1.0);
     EXPECT_GT(r.most_likely_failures.front().value, beta);
+    for (std::size_t k = 1; k < r.most_likely_failures.size(); ++k) {
+      EXPECT_NE(r.most_likely_failures[k].u, r.most_likely_failures[k - 1].u) << "distinct";
+      EXPECT_GE(r.most_likely_failures[k].distance, r.most_likely_failures[k - 1].distance);
+    }
   }
 }
 
