@@ -109,7 +109,11 @@ SensitivityResult EstimateSobolIndices(const UnitModel& model, const Sensitivity
     }());
     o.mean = ab.computeMean()[0];
     o.variance = ab.computeVariance()[0];
-    o.defined = o.variance > 0.0;
+    // Constant (every run the same value, e.g. a capture time censored at the duration): the
+    // variance is rounding noise, the indices undefined. Judged on the whole design, which is what
+    // OpenTURNS divides by.
+    const double range = y.getMarginal(k).getMax()[0] - y.getMarginal(k).getMin()[0];
+    o.defined = range > 1e-12 * std::max(1.0, std::abs(o.mean));
     if (o.defined) {
       auto algorithm = Algorithm(s.estimator, x, y.getMarginal(k), n);
       algorithm->setBootstrapSize(static_cast<OT::UnsignedInteger>(s.bootstrap));

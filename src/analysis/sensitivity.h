@@ -48,7 +48,8 @@ struct OutputSensitivity {
   std::string output;
   double mean = 0.0;
   double variance = 0.0;  ///< of the A and B samples (2N points)
-  /// False when the output does not vary (variance 0): the indices are undefined, left empty.
+  /// False when the output does not vary (every run the same value): the indices are undefined,
+  /// left empty.
   bool defined = true;
   /// Evaluations without a value (NaN: a run that failed numerically), given the largest finite
   /// value of the output (a failure as the worst outcome seen) so the pick-freeze design stays

@@ -91,7 +91,7 @@ TEST(SobolIndices, AdditiveLinearModelSplitsTheVariance) {
   }
   EXPECT_NEAR(r.outputs[0].mean, 3.0, 0.02);  // E y = (1 + 2 + 3)/2
   // A constant output has no variance to split: undefined, not NaN.
-  EXPECT_FALSE(r.outputs[1].defined);
+  EXPECT_FALSE(r.outputs[1].defined);  // 4.0 exactly; the CLI test has a censored capture time
   EXPECT_TRUE(r.outputs[1].first.empty());
 }
 

@@ -67,6 +67,17 @@ std::vector<std::pair<std::string, json>> HostileStudies() {
       {"verification", {{"points", 1}}},
       {"reference", {{"label", kHostileLabel}, {"spin_deg_s", 23.9}}}};
   studies.emplace_back("boundary", bd);
+  // The probabilistic kinds draw their titles (study name, quantity) into their figures too.
+  const json uncertainty = {
+      {"parameters", {{"misalignment_mm", {{"distribution", "uniform"}, {"min", 0}, {"max", 2}}}}}};
+  json rel = Common("reliability");
+  rel["campaign"] = uncertainty;
+  rel["reliability"] = {{"samples_per_level", 100}, {"max_levels", 1}, {"threshold", 1e-6}};
+  studies.emplace_back("reliability", rel);
+  json sen = Common("sensitivity");
+  sen["campaign"] = uncertainty;
+  sen["sensitivity"] = {{"base_samples", 8}, {"bootstrap", 5}};
+  studies.emplace_back("sensitivity", sen);
   return studies;
 }
 
