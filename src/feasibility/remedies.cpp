@@ -19,15 +19,16 @@ const Requirement* Row(const RequirementTable& t, const std::string& name) {
   return nullptr;
 }
 
-/// With the rows in `addresses` satisfied, is any other requirement still not met, or is there
-/// a case that does not capture? (feasible_after's test.)
+/// With the rows in `addresses` satisfied, is every other requirement met (a marginal one keeps
+/// the verdict marginal, so the change alone does not make the mission feasible) and does every
+/// case capture? (feasible_after's test.)
 bool OthersAllow(const RequirementTable& t, double margin_required,
                  const std::vector<std::string>& addresses) {
   if (t.not_captured.count > 0) return false;
   for (const Requirement& r : t.rows) {
     if (std::find(addresses.begin(), addresses.end(), r.name()) != addresses.end()) continue;
     const RequirementStatus s = r.Status(margin_required);
-    if (s == RequirementStatus::kNotMet || s == RequirementStatus::kNotEvaluated) return false;
+    if (s != RequirementStatus::kMet && s != RequirementStatus::kUnconstrained) return false;
   }
   return true;
 }
@@ -361,8 +362,16 @@ Remedies FindRemedies(const RemedyInputs& in) {
   dv.verification =
       "not re-simulated: delta-v is a budget, not a limit of the run (the measured "
       "delta-v of the case that sets it)";
+  // A controller that scales into the thrust limit and reaches it hides its demand: the peak is
+  // the limit, the demand at least that. No thrust can be named from it.
+  const bool thrust_unknown = !in.thrust_lifted && f.value && f.current && *f.value >= *f.current;
+  if (thrust_unknown) {
+    f.verification += "; it reached the limit, so the demand is unknown (at least the limit): "
+                      "no thrust is named from it";
+  }
   out.rows = {h, t, SpinRow(in), MisalignmentRow(in), f, dv};
   for (Remedy& r : out.rows) SetFeasibleAfter(in, &r);
+  if (thrust_unknown) out.rows[4].feasible_after.reset();
   ChooseCheapest(in, &out);
   return out;
 }

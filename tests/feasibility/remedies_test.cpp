@@ -185,6 +185,34 @@ TEST(Remedies, ACaseThatDoesNotCaptureHasNoRemedy) {
   EXPECT_EQ(r.cheapest_text, "none found (1 cases do not capture even with the limits lifted)");
 }
 
+// A requirement left marginal keeps the verdict marginal: the wheel alone is then no remedy.
+// Thrust capacity 5.2 against a 5.0 demand: margin 0.038 < 0.1.
+TEST(Remedies, AMarginalRequirementLeftMakesNoSingleRemedyFeasible) {
+  Fixture f;
+  f.capacities.thrust_per_axis = 5.2;
+  f.table = BuildRequirementTable(f.evidence, f.capacities);
+  const Remedies r = FindRemedies(f.Inputs());
+  ASSERT_TRUE(r.rows[0].feasible_after.has_value());
+  EXPECT_FALSE(*r.rows[0].feasible_after) << "wheel momentum, with thrust still marginal";
+  ASSERT_TRUE(r.rows[4].feasible_after.has_value());
+  EXPECT_FALSE(*r.rows[4].feasible_after) << "thrust, with the wheel still short";
+  EXPECT_FALSE(r.cheapest.has_value());
+}
+
+// A controller that scales into the thrust limit and reached it hides the demand: no thrust
+// remedy is named (feasible_after null), whatever the other rows.
+TEST(Remedies, AThrustPeakAtALimitTheControllerScalesIntoNamesNoThrust) {
+  Fixture f;
+  f.capacities.thrust_per_axis = 5.0;  // the peak equals the limit
+  f.table = BuildRequirementTable(f.evidence, f.capacities);
+  RemedyInputs in = f.Inputs();
+  in.thrust_lifted = false;
+  const Remedies r = FindRemedies(in);
+  EXPECT_EQ(r.rows[4].remedy, "thrust_per_axis");
+  EXPECT_FALSE(r.rows[4].feasible_after.has_value());
+  EXPECT_NE(r.rows[4].verification.find("the demand is unknown"), std::string::npos);
+}
+
 TEST(VerdictSentence, StatesVerdictProbabilityDriversAndTheCheapestRemedy) {
   const Fixture f;
   const Remedies remedies = FindRemedies(f.Inputs());
