@@ -115,6 +115,40 @@ json IndicesJson(const std::vector<std::string>& inputs,
   return out;
 }
 
+/// A parameter's coordinates (name or name[...]) of the inputs, in order.
+std::vector<std::size_t> CoordinatesOf(const std::vector<std::string>& inputs, const std::string& name) {
+  std::vector<std::size_t> out;
+  for (std::size_t j = 0; j < inputs.size(); ++j) {
+    if (inputs[j] == name || inputs[j].rfind(name + "[", 0) == 0) out.push_back(j);
+  }
+  return out;
+}
+
+/// Per parameter of several coordinates (a direction, a vector): bounds of its own total index
+/// from its coordinates' — the group's total effect holds each member's (≥ the largest) and at most
+/// all of theirs (≤ the sum, and ≤ 1) — and the sum of their first-order indices (a lower bound of
+/// the group's first-order index: the group's main effect includes its members' and their joint
+/// one). Estimates of bounds, not estimates of the group index.
+json ParameterBounds(const std::vector<analysis::ParameterDistribution>& uncertainty,
+                     const std::vector<std::string>& inputs, const analysis::OutputSensitivity& o) {
+  json out = json::object();
+  for (const analysis::ParameterDistribution& p : uncertainty) {
+    const std::vector<std::size_t> c = CoordinatesOf(inputs, p.name);
+    if (c.size() < 2) continue;
+    double largest = -1e300, sum_total = 0.0, sum_first = 0.0;
+    for (std::size_t j : c) {
+      largest = std::max(largest, o.total[j].value);
+      sum_total += o.total[j].value;
+      sum_first += o.first[j].value;
+    }
+    out[p.name] = {{"coordinates", c.size()},
+                   {"total_at_least", largest},
+                   {"total_at_most", std::min(1.0, sum_total)},
+                   {"first_at_least", sum_first}};
+  }
+  return out;
+}
+
 }  // namespace
 
 json SensitivityDrivers(const analysis::SensitivityResult& r, std::size_t per_output) {
@@ -200,7 +234,7 @@ Written WriteOutputs(const OutputTarget& target, const study::ReliabilityJob& jo
   return out;
 }
 
-Written WriteOutputs(const OutputTarget& target, const study::SensitivityJob&,
+Written WriteOutputs(const OutputTarget& target, const study::SensitivityJob& job,
                      const analysis::SensitivityResult& r) {
   Written out;
   json files = json::object();
@@ -213,6 +247,7 @@ Written WriteOutputs(const OutputTarget& target, const study::SensitivityJob&,
     if (o.defined) {
       entry["first_order"] = IndicesJson(r.inputs, o.first);
       entry["total_order"] = IndicesJson(r.inputs, o.total);
+      entry["parameters"] = ParameterBounds(job.uncertainty, r.inputs, o);
       const std::string png = SobolPlot(target.directory, target.title, r, o, &out.warning);
       if (!png.empty()) files["sobol_" + o.output] = png;
     }

@@ -2,7 +2,8 @@
 /// Outputs of the probabilistic kinds: report.json's result and the figures — for reliability the
 /// exceedance curve of subset simulation's levels, P(q > t_k), with the threshold and the crude
 /// comparison (exceedance.png); for sensitivity a bar chart of the first-order and total Sobol'
-/// indices with their bootstrap intervals per output (sobol_<output>.png).
+/// indices with their bootstrap intervals per output (sobol_<output>.png); for a parameter of
+/// several coordinates (a direction) the bounds its coordinates put on its own indices.
 #include <nlohmann/json.hpp>
 
 #include "analysis/reliability.h"

@@ -8,3 +8,7 @@ add_dependencies(cli_html_report_test tumbledock)
 # Hostile study text (names, labels) never executes through the figure scripts.
 tumbledock_add_test(cli_hostile_text_test SOURCES hostile_text_test.cpp DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_hostile_text_test tumbledock)
+# The probabilistic kinds end to end: thread-count independence and what their reports promise.
+tumbledock_add_test(cli_probabilistic_study_test SOURCES probabilistic_study_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(cli_probabilistic_study_test tumbledock)
