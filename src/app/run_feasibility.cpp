@@ -10,6 +10,7 @@
 #include "app/run_job.h"
 #include "feasibility/part_quality.h"
 #include "report/html_report.h"
+#include "scenario/run_quantity.h"
 #include "study/feasibility_parts.h"
 
 namespace tumbledock::app {
@@ -100,17 +101,23 @@ std::vector<EvidenceRecord> Absorb(const search::SizingResult& z, PartOutcome* p
 }
 
 /// The sensitivity part's runs keep only its outputs: counted, not evidence. Its total indices of
-/// the first output (the peak demanded wheel momentum) rank the study's drivers.
+/// the peak demanded wheel momentum (else of its first output, when a study's sensitivity section
+/// leaves the demand out) rank the study's drivers.
 std::vector<EvidenceRecord> Absorb(const analysis::SensitivityResult& r, PartOutcome* p,
                                    Composition* c) {
   c->out->sensitivity_simulations = r.simulations;
-  if (!r.outputs.empty() && r.outputs.front().defined) {
-    const analysis::OutputSensitivity& o = r.outputs.front();
+  const auto demand = std::find_if(r.outputs.begin(), r.outputs.end(), [](const auto& o) {
+    return o.output == scenario::ToString(scenario::RunQuantity::kPeakWheelMomentum);
+  });
+  const auto ranked = demand != r.outputs.end() ? demand : r.outputs.begin();
+  if (ranked != r.outputs.end() && ranked->defined) {
+    const analysis::OutputSensitivity& o = *ranked;
     for (std::size_t j = 0; j < r.inputs.size(); ++j) {
       c->out->drivers.push_back({r.inputs[j], o.total[j].value, o.first[j].value});
     }
   } else {
-    p->quality.Low("the wheel-momentum demand did not vary: no drivers");
+    const std::string name = ranked != r.outputs.end() ? ranked->output : std::string("none");
+    p->quality.Low("the ranked output (" + name + ") did not vary: no drivers");
   }
   for (const analysis::OutputSensitivity& o : r.outputs) {
     if (o.non_finite > 0) {
