@@ -13,6 +13,12 @@ find_package(LAPACKE MODULE REQUIRED)
 find_package(Random123 MODULE REQUIRED)
 # OpenTURNS (libopenturns-dev) exports a plain target OT; analysis/ links it as tumbledock::openturns.
 find_package(OpenTURNS CONFIG REQUIRED)
+# The engine's MPI backend (engine/ranks.h; Open MPI from libopenmpi-dev): on when MPI is found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(TUMBLEDOCK_MPI "Build the MPI backend of the evaluation engine" ${MPI_CXX_FOUND})
+if(TUMBLEDOCK_MPI)
+  find_package(MPI COMPONENTS CXX REQUIRED)
+endif()
 if(TUMBLEDOCK_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)

@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libvalijson-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libslicot-dev librandom123-dev libboost-dev libopenturns-dev
+  libopenmpi-dev openmpi-bin
   gnuplot-nox python3 python3-jsonschema
 )
 # The HTML report check needs a browser; it is only required for the tests.

@@ -265,8 +265,17 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   // One slot per case to run; the journal, progress and the stop rule follow each finished case
   // (serialised by the engine). Every failure of a case becomes its record, so none escapes.
   std::vector<CaseRecord> finished(static_cast<std::size_t>(n_todo));
+  // Across MPI ranks a finished case is its journal line (engine/batch.h, "Ranks").
+  const engine::BatchCodec codec{
+      [&](long k) { return finished[static_cast<std::size_t>(k)].line; },
+      [&](long k, const std::string& line) {
+        std::optional<CaseRecord> r = ParseRecord(line);
+        if (!r) throw InternalError("a case record that does not parse after crossing ranks");
+        finished[static_cast<std::size_t>(k)] = std::move(*r);
+      }};
   engine::BatchOptions batch;
   batch.threads = threads;
+  batch.codec = &codec;
   batch.cancel = &stop;
   batch.on_finished = [&](long k) {
     if (stop.load()) return;
@@ -274,7 +283,7 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
       CaseRecord& record = finished[static_cast<std::size_t>(k)];
       journal.Append(record.line);
       progress.Finished(record);
-      records.push_back(std::move(record));
+      records.push_back(record);  // a copy: across MPI ranks the batch sends its slot afterwards
       ++ran;
       if (options.stop_after >= 0 && ran >= options.stop_after) stop.store(true);
     } catch (...) {

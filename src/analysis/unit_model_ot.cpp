@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <memory>
 
 #include "core/error.h"
@@ -47,8 +48,20 @@ class EngineEvaluation : public OT::EvaluationImplementation {
     const std::size_t m = model_->outputs.size();
     TUMBLEDOCK_CHECK(x.getDimension() == d, "an input sample of the model's dimension");
     std::vector<std::vector<double>> y(static_cast<std::size_t>(n));
+    // Across MPI ranks an evaluation is its m output values, bit for bit.
+    const engine::BatchCodec codec{
+        [&](long i) {
+          const std::vector<double>& v = y[static_cast<std::size_t>(i)];
+          return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+        },
+        [&](long i, const std::string& bytes) {
+          std::vector<double>& v = y[static_cast<std::size_t>(i)];
+          v.resize(bytes.size() / sizeof(double));
+          std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+        }};
     engine::BatchOptions batch;
     batch.threads = options_->threads;
+    batch.codec = &codec;
     long finished = 0;
     if (options_->progress) {
       batch.on_finished = [&](long) {

@@ -1,11 +1,16 @@
+#include <stdlib.h>
+
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "app/commands.h"
 #include "app/progress_printer.h"
 #include "app/run_job.h"
 #include "core/error.h"
+#include "engine/ranks.h"
 #include "report/html_report.h"
 #include "study/study.h"
 
@@ -30,6 +35,32 @@ std::string DefaultOutDir(const std::string& study_path, const std::string& name
   return (fs::path("reports") / name).string();
 }
 
+/// The folder a rank above 0 of an MPI run writes into: its own temporary copy of `dir` (resume
+/// reads the journal there, as rank 0 does in `dir`), removed when the run ends. Every rank runs
+/// the whole study (engine/ranks.h), so no writer needs to know which rank it is on.
+class WorkerFolder {
+ public:
+  WorkerFolder(const std::string& dir, bool copy) {
+    std::string pattern = (fs::temp_directory_path() / "tumbledock-rank-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error("cannot create a temporary folder for rank " +
+                               std::to_string(engine::WorldRanks().rank));
+    }
+    path_ = pattern;
+    if (copy && fs::exists(dir)) {
+      fs::copy(dir, path_, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+  }
+  ~WorkerFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 int ThreadCount(int requested) {
   if (requested > 0) return requested;
   const unsigned cores = std::thread::hardware_concurrency();
@@ -52,12 +83,20 @@ int Run(const RunOptions& options) {
   return RunStudy(s, path, dir, options);
 }
 
-int RunStudy(const study::Study& s, const std::string& path, const std::string& dir,
-             const RunOptions& options) {
+int RunStudy(const study::Study& s, const std::string& path, const std::string& given_dir,
+             const RunOptions& given) {
   const study::StudyKindInfo& kind = study::InfoOf(s.kind);
-  if (options.resume && !kind.resumable) {
+  if (given.resume && !kind.resumable) {
     throw ConfigError(path, "/kind", "--resume applies to montecarlo and sweep studies only");
   }
+  // Rank 0 alone writes the folder and talks to the user; the others work in a private copy.
+  RunOptions options = given;
+  std::optional<WorkerFolder> worker;
+  if (!engine::WorldRanks().Coordinator()) {
+    worker.emplace(given_dir, given.resume);
+    options.quiet = true;
+  }
+  const std::string dir = worker ? worker->path() : given_dir;
   fs::create_directories(dir);
   RunContext context;
   context.directory = dir;

@@ -4,9 +4,12 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "engine/ranks.h"
 
 int main(int argc, char** argv) {
   using namespace tumbledock;
+  // Under mpirun/srun: every rank runs the same command (engine/ranks.h).
+  const engine::RankSession ranks(&argc, &argv);
   CLI::App app{"tumbledock: SDRE docking to a tumbling debris object, worst cases, saturation "
                "boundaries and wheel sizing"};
   app.require_subcommand(1);
@@ -67,6 +70,8 @@ int main(int argc, char** argv) {
     return app::kExitInvalidInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
+    // The other ranks may wait for this one in a batch: end them all.
+    if (engine::WorldRanks().Distributed()) engine::AbortRun(app::kExitFailure);
     return app::kExitFailure;
   }
   return app::kExitFailure;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <mutex>
 
+#include "engine/batch_internal.h"
+
 namespace tumbledock::engine {
 namespace {
 
@@ -26,8 +28,27 @@ void Evaluate(long i, const std::function<void(long)>& evaluate, EvaluationStatu
 
 }  // namespace
 
+namespace internal {
+
+void EvaluateRange(long first, long count, const std::function<void(long)>& evaluate, int threads,
+                   std::atomic<bool>* cancel, std::vector<EvaluationStatus>* statuses) {
+  const auto run_one = [&](long i) {
+    if (cancel != nullptr && cancel->load()) return;
+    Evaluate(i, evaluate, &(*statuses)[static_cast<std::size_t>(i)]);
+  };
+  if (threads <= 1 || count <= 1) {
+    for (long i = first; i < first + count; ++i) run_one(i);
+  } else {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long i = first; i < first + count; ++i) run_one(i);
+  }
+}
+
+}  // namespace internal
+
 std::vector<EvaluationStatus> RunBatch(long n, const std::function<void(long)>& evaluate,
                                        const BatchOptions& options) {
+  if (internal::SpreadOverRanks(n, options)) return internal::DistributedBatch(n, evaluate, options);
   std::vector<EvaluationStatus> statuses(static_cast<std::size_t>(n > 0 ? n : 0));
   std::mutex finished_mutex;
   std::exception_ptr observer_error;

@@ -16,6 +16,15 @@
 ///    kSkipped); those already running finish.
 ///  - Nesting: a batch of one point, or on one thread, runs inline on the calling thread (no
 ///    parallel region), so an evaluation that itself runs a batch keeps the threads.
+///  - Ranks (engine/ranks.h): in an MPI run, a batch whose caller gives a codec is spread over
+///    the ranks — rank 0 hands out chunks of indices as ranks finish (dynamic: runs differ 10× in
+///    cost), each rank evaluates its chunks on its threads, codec.save turns a slot into bytes and
+///    codec.load puts them into the same slot on every other rank, so after the batch every rank
+///    holds every slot, exactly as one process would. on_finished is called on rank 0 as results
+///    arrive (completion order), on the other ranks once per evaluation after the batch (index
+///    order). A failed evaluation's exception crosses ranks as its message (std::runtime_error).
+///    A batch without a codec, and any batch inside a distributed evaluation, runs on each rank
+///    alone (every rank computes it: the same numbers, no speed-up).
 #include <atomic>
 #include <exception>
 #include <functional>
@@ -24,8 +33,16 @@
 
 namespace tumbledock::engine {
 
+/// How evaluation i's result crosses ranks (see Ranks above): its slot as bytes and back. Both
+/// are called on the thread that called RunBatch, never concurrently.
+struct BatchCodec {
+  std::function<std::string(long index)> save;
+  std::function<void(long index, const std::string& bytes)> load;
+};
+
 struct BatchOptions {
   int threads = 1;                              ///< worker threads (< 1 counts as 1)
+  const BatchCodec* codec = nullptr;            ///< optional: spreads the batch over MPI ranks
   std::function<void(long index)> on_finished;  ///< serialised; see the contract above
   std::atomic<bool>* cancel = nullptr;          ///< optional cancellation flag
 };

@@ -12,3 +12,9 @@ add_dependencies(cli_hostile_text_test tumbledock)
 tumbledock_add_test(cli_probabilistic_study_test SOURCES probabilistic_study_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_probabilistic_study_test tumbledock)
+# The MPI backend end to end (needs mpirun: openmpi-bin).
+if(TUMBLEDOCK_MPI AND MPIEXEC_EXECUTABLE)
+  tumbledock_add_test(cli_mpi_test SOURCES mpi_test.cpp DEPS nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_mpi_test PRIVATE TUMBLEDOCK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(cli_mpi_test tumbledock)
+endif()

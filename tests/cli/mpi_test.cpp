@@ -1,0 +1,149 @@
+// The MPI backend end to end (engine/ranks.h, issue 16): `mpirun -np 3` gives the same journal and
+// the same numbers as the plain threaded run, and a worker rank killed mid-run leaves a journal
+// that `--resume` (without MPI) completes to the same bytes.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "run_tool.h"
+
+namespace tumbledock::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+/// mpirun as root on one machine with more ranks than cores (Open MPI's documented switches),
+/// the ranks' temporary folders under `tmp` (created) so a test sees only its own.
+std::string Mpirun(int ranks, const std::string& tmp) {
+  fs::create_directories(tmp);
+  return "TMPDIR='" + tmp + "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+         std::string(TUMBLEDOCK_MPIEXEC) + " --oversubscribe -x TMPDIR -np " +
+         std::to_string(ranks) + " " + ToolPath();
+}
+
+ToolResult Shell(const std::string& command) {
+  ToolResult result;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+/// A campaign of short runs over spin and misalignment (saturating and converging ones).
+json Campaign(long cases, double duration_s = 200) {
+  return json{{"schema_version", 1},
+              {"kind", "montecarlo"},
+              {"name", "mpi-campaign"},
+              {"seed", 3},
+              {"actuators", {{"wheel_momentum_max_Nms", 1.0}}},
+              {"control", {{"sdre", {{"R_wheel", 150}, {"R_thrust", 100}}}}},
+              {"simulation", {{"duration_s", duration_s}, {"output_step_s", 10}}},
+              {"campaign",
+               {{"cases", cases},
+                {"sampling", "random"},
+                {"parameters",
+                 {{"debris_spin_deg_s", {{"distribution", "uniform"}, {"min", 0}, {"max", 25}}},
+                  {"misalignment_mm", {{"distribution", "uniform"}, {"min", 0}, {"max", 4}}}}}}}};
+}
+
+std::string WriteStudy(const json& study, const std::string& dir) {
+  const std::string file = dir + "/study.json";
+  std::ofstream(file) << study.dump(1);
+  return file;
+}
+
+json ResultWithoutTimes(const std::string& dir) {
+  json r = json::parse(ReadText(dir + "/report.json")).at("result");
+  r.erase("wall_time_s");
+  if (r.contains("campaign")) r["campaign"].erase("cases_per_second");
+  return r;
+}
+
+TEST(Mpi, ThreeRanksGiveTheThreadedRunsJournalAndNumbers) {
+  const std::string dir = FreshDir("mpi-campaign");
+  const std::string study = WriteStudy(Campaign(40), dir);
+  const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const ToolResult mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+                               "' --quiet --threads 1 --out '" + dir + "/mpi'");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  EXPECT_EQ(ReadText(dir + "/mpi/cases.jsonl"), ReadText(dir + "/plain/cases.jsonl"));
+  EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
+  // Rank 0 alone wrote the folder; the other ranks' private folders are gone.
+  EXPECT_TRUE(fs::is_empty(dir + "/tmp"));
+}
+
+TEST(Mpi, ASensitivityStudyOverRanksGivesTheSameIndices) {
+  const std::string dir = FreshDir("mpi-sensitivity");
+  json s = Campaign(1);
+  s["kind"] = "sensitivity";
+  s["name"] = "mpi-sensitivity";
+  s["campaign"].erase("cases");
+  s["campaign"].erase("sampling");
+  s["sensitivity"] = {{"base_samples", 16}, {"bootstrap", 20}};
+  const std::string study = WriteStudy(s, dir);
+  const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const ToolResult mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+                               "' --quiet --threads 1 --out '" + dir + "/mpi'");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
+}
+
+/// The pid of rank `rank` of a running `mpirun … --out <out>` (its environment names the rank).
+long RankPid(const std::string& out, int rank) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string cmdline = ReadText(e.path().string() + "/cmdline");
+    if (cmdline.find(out) == std::string::npos || cmdline.find("mpirun") != std::string::npos) continue;
+    std::string environ = ReadText(e.path().string() + "/environ");
+    for (char& c : environ) c = c == '\0' ? '\n' : c;
+    if (environ.find("OMPI_COMM_WORLD_RANK=" + std::to_string(rank) + "\n") != std::string::npos) {
+      return std::stol(name);
+    }
+  }
+  return -1;
+}
+
+TEST(Mpi, AKilledWorkerLeavesAJournalThatResumeCompletes) {
+  const std::string dir = FreshDir("mpi-kill");
+  const std::string study = WriteStudy(Campaign(300, 600), dir);
+  const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const std::string out = dir + "/killed";
+  std::thread killer([&] {
+    // Once rank 0 has journalled some cases, kill rank 1 (as a node failure would).
+    for (int k = 0; k < 600; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (!fs::exists(out + "/cases.jsonl") || fs::file_size(out + "/cases.jsonl") < 2000) continue;
+      const long pid = RankPid(out, 1);
+      if (pid > 0) {
+        ::kill(static_cast<pid_t>(pid), SIGKILL);
+        return;
+      }
+    }
+  });
+  const ToolResult killed = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+                                  "' --quiet --threads 1 --out '" + out + "'");
+  killer.join();
+  EXPECT_NE(killed.exit_code, 0) << "the run must not pass for complete after losing a rank";
+  const std::string partial = ReadText(out + "/cases.jsonl");
+  EXPECT_FALSE(partial.empty());
+  const ToolResult resumed = RunTool("run '" + study + "' --quiet --threads 2 --resume --out '" + out + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(ReadText(out + "/cases.jsonl"), ReadText(dir + "/plain/cases.jsonl"));
+}
+
+}  // namespace
+}  // namespace tumbledock::testing
