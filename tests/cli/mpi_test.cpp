@@ -100,6 +100,62 @@ TEST(Mpi, ASensitivityStudyOverRanksGivesTheSameIndices) {
   EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
 }
 
+/// `j` without its wall-clock times (every key that holds one), recursively.
+json WithoutTimes(json j) {
+  if (j.is_object()) {
+    for (const char* key : {"wall_time_s", "cases_per_second", "evaluations_per_second"}) j.erase(key);
+    for (auto& [key, value] : j.items()) value = WithoutTimes(value);
+  } else if (j.is_array()) {
+    for (json& value : j) value = WithoutTimes(value);
+  }
+  return j;
+}
+
+// A feasibility study exercises every path at once: its Monte Carlo and sensitivity parts are
+// spread over the ranks, its nominal run and worst-case search run on every rank, and each part
+// writes its own folder (rank 0's; the others' private copies).
+TEST(Mpi, AFeasibilityStudyOverRanksGivesTheThreadedVerdictAndEvidence) {
+  const std::string dir = FreshDir("mpi-feasibility");
+  const json study{
+      {"schema_version", 1},
+      {"kind", "feasibility"},
+      {"name", "mpi-feasibility"},
+      {"seed", 7},
+      {"debris", {{"inertia_kg_m2", {1.1, 1.1, 1.1}}, {"spin_deg_s", {0, 0, 8}}}},
+      {"initial", {{"position_m", {2.0, 1.0, 3.0}}, {"velocity_m_s", {0.0, 0.0, 0.0}}}},
+      {"actuators", {{"wheel_momentum_max_Nms", 1.0}, {"wheel_torque_max_Nm", 1.0}, {"thrust_max_N", 50}}},
+      {"simulation", {{"duration_s", 185}, {"output_step_s", 5}}},
+      {"campaign",
+       {{"cases", 6},
+        {"sampling", "lhs"},
+        {"parameters",
+         {{"debris_spin_deg_s", {{"distribution", "uniform"}, {"min", 3.0}, {"max", 14.0}}},
+          {"misalignment_mm", {{"distribution", "uniform"}, {"min", 0.0}, {"max", 6.0}}}}}}},
+      {"sensitivity", {{"base_samples", 8}, {"bootstrap", 10}}},
+      {"search",
+       {{"uncertain",
+         {{"debris_spin_deg_s", {{"min", 3.0}, {"max", 14.0}}},
+          {"misalignment_mm", {{"min", 0.0}, {"max", 6.0}}}}},
+        {"optimiser",
+         {{"algorithm", "DIRECT_L"}, {"local_algorithm", "none"}, {"max_evaluations", 8},
+          {"screening", 8}, {"random_comparison", false}}}}},
+      {"feasibility",
+       {{"requirements", {{"capture_time_max_s", 185}, {"margin_required", 0.1}}},
+        {"parts", {{"boundary", false}, {"sizing", false}}}}}};
+  const std::string file = WriteStudy(study, dir);
+  const ToolResult plain = RunTool("run '" + file + "' --quiet --threads 2 --out '" + dir + "/plain'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const ToolResult mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + file +
+                               "' --quiet --threads 1 --out '" + dir + "/mpi'");
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  EXPECT_EQ(ReadText(dir + "/mpi/evidence.jsonl"), ReadText(dir + "/plain/evidence.jsonl"));
+  EXPECT_EQ(ReadText(dir + "/mpi/montecarlo/cases.jsonl"),
+            ReadText(dir + "/plain/montecarlo/cases.jsonl"));
+  EXPECT_EQ(WithoutTimes(json::parse(ReadText(dir + "/mpi/report.json")).at("result")),
+            WithoutTimes(json::parse(ReadText(dir + "/plain/report.json")).at("result")));
+  EXPECT_TRUE(fs::is_empty(dir + "/tmp"));
+}
+
 /// The pid of rank `rank` of a running `mpirun … --out <out>` (its environment names the rank).
 long RankPid(const std::string& out, int rank) {
   for (const auto& e : fs::directory_iterator("/proc")) {
