@@ -78,7 +78,9 @@ void WriteHumanReport(const std::string& dir, bool quiet) {
 int Run(const RunOptions& options) {
   const std::string path = ResolveStudyPath(options.study_path);
   const study::Study s = study::LoadStudy(path);
-  for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  if (engine::WorldRanks().Coordinator()) {
+    for (const std::string& w : s.warnings) std::cerr << "warning: " << w << "\n";
+  }
   const std::string dir = options.out_dir.empty() ? DefaultOutDir(path, s.name) : options.out_dir;
   return RunStudy(s, path, dir, options);
 }
@@ -97,6 +99,9 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
     options.quiet = true;
   }
   const std::string dir = worker ? worker->path() : given_dir;
+  // Every copy is taken before rank 0 writes anything: a journal that grew while a rank copied it
+  // would give that rank other cases to run than rank 0's.
+  engine::SynchroniseRanks();
   fs::create_directories(dir);
   RunContext context;
   context.directory = dir;

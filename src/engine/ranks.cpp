@@ -60,6 +60,12 @@ RankSession::~RankSession() {
 #endif
 }
 
+void SynchroniseRanks() {
+#ifdef TUMBLEDOCK_HAVE_MPI
+  if (started && MutableRanks().Distributed()) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
 void AbortRun(int code) {
 #ifdef TUMBLEDOCK_HAVE_MPI
   if (started && MutableRanks().Distributed()) MPI_Abort(MPI_COMM_WORLD, code);

@@ -35,6 +35,10 @@ class RankSession {
   RankSession& operator=(const RankSession&) = delete;
 };
 
+/// Waits until every rank has come here (MPI_Barrier); nothing without MPI. Every rank must call
+/// it at the same point of the control flow.
+void SynchroniseRanks();
+
 /// Ends every rank of the run at once (MPI_Abort) with `code`; a plain exit without MPI. For an
 /// error one rank found that the others would wait for forever.
 [[noreturn]] void AbortRun(int code);

@@ -196,6 +196,13 @@ TEST(Mpi, AKilledWorkerLeavesAJournalThatResumeCompletes) {
   EXPECT_NE(killed.exit_code, 0) << "the run must not pass for complete after losing a rank";
   const std::string partial = ReadText(out + "/cases.jsonl");
   EXPECT_FALSE(partial.empty());
+  // Resumed under MPI (every rank reads the same journal: the others from copies taken before
+  // rank 0 appends), then the remaining cases without: the same bytes as the uninterrupted run.
+  const ToolResult under_mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+                                     "' --quiet --threads 1 --resume --stop-after 20 --out '" +
+                                     out + "'");
+  EXPECT_NE(under_mpi.exit_code, 0) << "stopped before its last case: " << under_mpi.output;
+  EXPECT_GT(ReadText(out + "/cases.jsonl").size(), partial.size());
   const ToolResult resumed = RunTool("run '" + study + "' --quiet --threads 2 --resume --out '" + out + "'");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(ReadText(out + "/cases.jsonl"), ReadText(dir + "/plain/cases.jsonl"));
