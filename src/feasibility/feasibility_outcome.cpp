@@ -104,8 +104,7 @@ void Conclude(const scenario::SimulationSpec& simulation, const FeasibilitySpec&
   if (!out->boundary && in.boundary_missing.empty()) {
     in.boundary_missing = "the boundary part ran but left no points";
   }
-  in.thrust_lifted = !simulation.control.sdre.scale_into_limits ||
-                     simulation.control.mode != scenario::ControlMode::kSdre;
+  in.thrust_lifted = !scenario::ControllerScalesIntoLimits(simulation.control);
   in.spin_max_deg_s = out->spin_max_deg_s;
   in.misalignment_max_mm = out->misalignment_max_mm;
   out->remedies = FindRemedies(in);

@@ -66,7 +66,7 @@ std::optional<double> CapacityOf(const SimulationSpec& spec, RunQuantity quantit
 
 SimulationSpec WithLimitsLifted(SimulationSpec spec) {
   spec.plant.limits.wheel_momentum.reset();
-  if (!(spec.control.mode == ControlMode::kSdre && spec.control.sdre.scale_into_limits)) {
+  if (!ControllerScalesIntoLimits(spec.control)) {
     spec.plant.limits.wheel_torque.reset();
     spec.plant.limits.thrust_per_axis.reset();
   }

@@ -45,8 +45,8 @@ double QuantityOf(const sim::RunMetrics& metrics, RunQuantity quantity, const Si
 std::optional<double> CapacityOf(const SimulationSpec& spec, RunQuantity quantity);
 
 /// The spec with the limits lifted so its peaks are demands: the wheel-momentum envelope always;
-/// the torque and thrust limits unless an SDRE controller scales its command into them (it is
-/// designed with them: lifting them would measure another loop).
+/// the torque and thrust limits unless the controller scales its command into them
+/// (ControllerScalesIntoLimits).
 SimulationSpec WithLimitsLifted(SimulationSpec spec);
 
 }  // namespace tumbledock::scenario

@@ -65,6 +65,15 @@ struct SimulationSpec {
   sim::SimulationSettings settings;
 };
 
+/// Whether the controller scales its command into the wheel-torque and thrust limits (an SDRE with
+/// scale_into_limits): it is designed with them, so lifting them would measure another loop. A
+/// clipped command (the actuators clip, the controller does not know) equals the lifted run until
+/// it first touches a limit. The one statement of the rule that decides which limits a run that
+/// measures demands may lift.
+inline bool ControllerScalesIntoLimits(const ControlSpec& control) {
+  return control.mode == ControlMode::kSdre && control.sdre.scale_into_limits;
+}
+
 /// The absolute plant state at t = 0 from the initial conditions (D relative to O at t = 0).
 dynamics::PlantState InitialPlantState(const SimulationSpec& spec, const dynamics::Plant& plant);
 

@@ -108,10 +108,8 @@ json PartStudyJson(const Study& s, const std::string& part, const std::string& k
   }
   if (lift_limits) {
     doc["actuators"]["wheel_momentum_max_Nms"] = nullptr;
-    // A controller that scales its command into the wheel-torque and thrust limits is designed
-    // with them: lifting them would measure another loop. Only a clipped command (the actuators
-    // clip, the controller does not know) equals the lifted run until it first touches a limit.
-    if (!control.sdre.scale_into_limits || control.mode != scenario::ControlMode::kSdre) {
+    // The JSON form of scenario::WithLimitsLifted, by the same rule.
+    if (!scenario::ControllerScalesIntoLimits(control)) {
       doc["actuators"]["wheel_torque_max_Nm"] = nullptr;
       doc["actuators"]["thrust_max_N"] = nullptr;
     }
