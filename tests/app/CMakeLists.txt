@@ -1,4 +1,4 @@
 # The application layer in process: the feasibility composition of typed part outcomes (runs
 # small simulations; no browser, no executable).
 tumbledock_add_test(app_feasibility_composition_test SOURCES feasibility_composition_test.cpp
-  DEPS tumbledock::app)
+  DEPS tumbledock::app tumbledock::test_support)

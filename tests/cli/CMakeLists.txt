@@ -14,7 +14,8 @@ tumbledock_add_test(cli_probabilistic_study_test SOURCES probabilistic_study_tes
 add_dependencies(cli_probabilistic_study_test tumbledock)
 # The MPI backend end to end (needs mpirun: openmpi-bin).
 if(TUMBLEDOCK_MPI AND MPIEXEC_EXECUTABLE)
-  tumbledock_add_test(cli_mpi_test SOURCES mpi_test.cpp DEPS nlohmann_json::nlohmann_json)
+  tumbledock_add_test(cli_mpi_test SOURCES mpi_test.cpp
+    DEPS nlohmann_json::nlohmann_json tumbledock::test_support)
   target_compile_definitions(cli_mpi_test PRIVATE TUMBLEDOCK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(cli_mpi_test tumbledock)
 endif()

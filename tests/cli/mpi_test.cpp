@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "run_tool.h"
+#include "support/studies.h"
 
 namespace tumbledock::testing {
 namespace {
@@ -25,18 +26,6 @@ std::string Mpirun(int ranks, const std::string& tmp) {
   return "TMPDIR='" + tmp + "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
          std::string(TUMBLEDOCK_MPIEXEC) + " --oversubscribe -x TMPDIR -np " +
          std::to_string(ranks) + " " + ToolPath();
-}
-
-ToolResult Shell(const std::string& command) {
-  ToolResult result;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
 }
 
 /// A campaign of short runs over spin and misalignment (saturating and converging ones).
@@ -62,11 +51,20 @@ std::string WriteStudy(const json& study, const std::string& dir) {
   return file;
 }
 
+/// `j` without its wall-clock times (every key that holds one), recursively.
+json WithoutTimes(json j) {
+  if (j.is_object()) {
+    for (const char* key : {"wall_time_s", "cases_per_second", "evaluations_per_second"}) j.erase(key);
+    for (auto& [key, value] : j.items()) value = WithoutTimes(value);
+  } else if (j.is_array()) {
+    for (json& value : j) value = WithoutTimes(value);
+  }
+  return j;
+}
+
+/// report.json's result of a run folder, without its wall-clock times.
 json ResultWithoutTimes(const std::string& dir) {
-  json r = json::parse(ReadText(dir + "/report.json")).at("result");
-  r.erase("wall_time_s");
-  if (r.contains("campaign")) r["campaign"].erase("cases_per_second");
-  return r;
+  return WithoutTimes(json::parse(ReadText(dir + "/report.json")).at("result"));
 }
 
 TEST(Mpi, ThreeRanksGiveTheThreadedRunsJournalAndNumbers) {
@@ -74,7 +72,7 @@ TEST(Mpi, ThreeRanksGiveTheThreadedRunsJournalAndNumbers) {
   const std::string study = WriteStudy(Campaign(40), dir);
   const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const ToolResult mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + study +
                                "' --quiet --threads 1 --out '" + dir + "/mpi'");
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
   EXPECT_EQ(ReadText(dir + "/mpi/cases.jsonl"), ReadText(dir + "/plain/cases.jsonl"));
@@ -94,21 +92,10 @@ TEST(Mpi, ASensitivityStudyOverRanksGivesTheSameIndices) {
   const std::string study = WriteStudy(s, dir);
   const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const ToolResult mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + study +
                                "' --quiet --threads 1 --out '" + dir + "/mpi'");
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
   EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
-}
-
-/// `j` without its wall-clock times (every key that holds one), recursively.
-json WithoutTimes(json j) {
-  if (j.is_object()) {
-    for (const char* key : {"wall_time_s", "cases_per_second", "evaluations_per_second"}) j.erase(key);
-    for (auto& [key, value] : j.items()) value = WithoutTimes(value);
-  } else if (j.is_array()) {
-    for (json& value : j) value = WithoutTimes(value);
-  }
-  return j;
 }
 
 // A feasibility study exercises every path at once: its Monte Carlo and sensitivity parts are
@@ -116,43 +103,19 @@ json WithoutTimes(json j) {
 // writes its own folder (rank 0's; the others' private copies).
 TEST(Mpi, AFeasibilityStudyOverRanksGivesTheThreadedVerdictAndEvidence) {
   const std::string dir = FreshDir("mpi-feasibility");
-  const json study{
-      {"schema_version", 1},
-      {"kind", "feasibility"},
-      {"name", "mpi-feasibility"},
-      {"seed", 7},
-      {"debris", {{"inertia_kg_m2", {1.1, 1.1, 1.1}}, {"spin_deg_s", {0, 0, 8}}}},
-      {"initial", {{"position_m", {2.0, 1.0, 3.0}}, {"velocity_m_s", {0.0, 0.0, 0.0}}}},
-      {"actuators", {{"wheel_momentum_max_Nms", 1.0}, {"wheel_torque_max_Nm", 1.0}, {"thrust_max_N", 50}}},
-      {"simulation", {{"duration_s", 185}, {"output_step_s", 5}}},
-      {"campaign",
-       {{"cases", 6},
-        {"sampling", "lhs"},
-        {"parameters",
-         {{"debris_spin_deg_s", {{"distribution", "uniform"}, {"min", 3.0}, {"max", 14.0}}},
-          {"misalignment_mm", {{"distribution", "uniform"}, {"min", 0.0}, {"max", 6.0}}}}}}},
-      {"sensitivity", {{"base_samples", 8}, {"bootstrap", 10}}},
-      {"search",
-       {{"uncertain",
-         {{"debris_spin_deg_s", {{"min", 3.0}, {"max", 14.0}}},
-          {"misalignment_mm", {{"min", 0.0}, {"max", 6.0}}}}},
-        {"optimiser",
-         {{"algorithm", "DIRECT_L"}, {"local_algorithm", "none"}, {"max_evaluations", 8},
-          {"screening", 8}, {"random_comparison", false}}}}},
-      {"feasibility",
-       {{"requirements", {{"capture_time_max_s", 185}, {"margin_required", 0.1}}},
-        {"parts", {{"boundary", false}, {"sizing", false}}}}}};
+  json study = test_support::SmallFeasibilityStudy(true);
+  study["name"] = "mpi-feasibility";
+  study["sensitivity"] = {{"base_samples", 8}, {"bootstrap", 10}};
   const std::string file = WriteStudy(study, dir);
   const ToolResult plain = RunTool("run '" + file + "' --quiet --threads 2 --out '" + dir + "/plain'");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const ToolResult mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + file +
+  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + file +
                                "' --quiet --threads 1 --out '" + dir + "/mpi'");
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
   EXPECT_EQ(ReadText(dir + "/mpi/evidence.jsonl"), ReadText(dir + "/plain/evidence.jsonl"));
   EXPECT_EQ(ReadText(dir + "/mpi/montecarlo/cases.jsonl"),
             ReadText(dir + "/plain/montecarlo/cases.jsonl"));
-  EXPECT_EQ(WithoutTimes(json::parse(ReadText(dir + "/mpi/report.json")).at("result")),
-            WithoutTimes(json::parse(ReadText(dir + "/plain/report.json")).at("result")));
+  EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
   EXPECT_TRUE(fs::is_empty(dir + "/tmp"));
 }
 
@@ -190,7 +153,7 @@ TEST(Mpi, AKilledWorkerLeavesAJournalThatResumeCompletes) {
       }
     }
   });
-  const ToolResult killed = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+  const ToolResult killed = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + study +
                                   "' --quiet --threads 1 --out '" + out + "'");
   killer.join();
   EXPECT_NE(killed.exit_code, 0) << "the run must not pass for complete after losing a rank";
@@ -198,7 +161,7 @@ TEST(Mpi, AKilledWorkerLeavesAJournalThatResumeCompletes) {
   EXPECT_FALSE(partial.empty());
   // Resumed under MPI (every rank reads the same journal: the others from copies taken before
   // rank 0 appends), then the remaining cases without: the same bytes as the uninterrupted run.
-  const ToolResult under_mpi = Shell(Mpirun(3, dir + "/tmp") + " run '" + study +
+  const ToolResult under_mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + study +
                                      "' --quiet --threads 1 --resume --stop-after 20 --out '" +
                                      out + "'");
   EXPECT_NE(under_mpi.exit_code, 0) << "stopped before its last case: " << under_mpi.output;

@@ -22,8 +22,9 @@ inline std::string SourcePath(const std::string& relative) {
   return std::string(TUMBLEDOCK_SOURCE_DIR) + "/" + relative;
 }
 
-inline ToolResult RunTool(const std::string& arguments) {
-  const std::string command = ToolPath() + " " + arguments + " 2>&1";
+/// Runs a shell command line, stderr with stdout.
+inline ToolResult RunCommand(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   ToolResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -35,6 +36,10 @@ inline ToolResult RunTool(const std::string& arguments) {
   const int status = ::pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+inline ToolResult RunTool(const std::string& arguments) {
+  return RunCommand(ToolPath() + " " + arguments);
 }
 
 inline std::string ReadText(const std::string& path) {

@@ -16,6 +16,36 @@ nlohmann::json NominalSimulationStudy(const std::string& name) {
   return study;
 }
 
+nlohmann::json SmallFeasibilityStudy(bool with_search) {
+  nlohmann::json doc{
+      {"schema_version", 1},
+      {"kind", "feasibility"},
+      {"name", "composition"},
+      {"seed", 7},
+      {"debris", {{"inertia_kg_m2", {1.1, 1.1, 1.1}}, {"spin_deg_s", {0, 0, 8}}}},
+      {"initial", {{"position_m", {2.0, 1.0, 3.0}}, {"velocity_m_s", {0.0, 0.0, 0.0}}}},
+      {"actuators", {{"wheel_momentum_max_Nms", 1.0}, {"wheel_torque_max_Nm", 1.0}, {"thrust_max_N", 50}}},
+      {"simulation", {{"duration_s", 185}, {"output_step_s", 5}}},
+      {"campaign",
+       {{"cases", 6},
+        {"sampling", "lhs"},
+        {"parameters",
+         {{"debris_spin_deg_s", {{"distribution", "uniform"}, {"min", 3.0}, {"max", 14.0}}},
+          {"misalignment_mm", {{"distribution", "uniform"}, {"min", 0.0}, {"max", 6.0}}}}}}},
+      {"feasibility",
+       {{"requirements", {{"capture_time_max_s", 185}, {"margin_required", 0.1}}},
+        {"parts", {{"boundary", false}, {"sizing", false}}}}}};
+  if (with_search) {
+    doc["search"] = nlohmann::json{{"uncertain",
+                          {{"debris_spin_deg_s", {{"min", 3.0}, {"max", 14.0}}},
+                           {"misalignment_mm", {{"min", 0.0}, {"max", 6.0}}}}},
+                         {"optimiser",
+                          {{"algorithm", "DIRECT_L"}, {"local_algorithm", "none"},
+                           {"max_evaluations", 8}, {"screening", 8}, {"random_comparison", false}}}};
+  }
+  return doc;
+}
+
 study::Study LoadTestStudy(const nlohmann::json& document) {
   return study::LoadStudyFromJson(document, "test");
 }

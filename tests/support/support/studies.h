@@ -19,6 +19,11 @@ namespace tumbledock::test_support {
 /// defaults (MODEL.md's).
 nlohmann::json NominalSimulationStudy(const std::string& name = "test-nominal");
 
+/// A feasibility study that runs in seconds: a close start, 185 s runs, a 6-case LHS campaign over
+/// spin 3–14 deg/s and misalignment 0–6 mm, boundary and sizing parts off; with `with_search` a
+/// 16-evaluation DIRECT_L worst case over the same set. Some cases capture, others do not.
+nlohmann::json SmallFeasibilityStudy(bool with_search);
+
 /// The document read as a study built in memory (schema and semantic checks included).
 study::Study LoadTestStudy(const nlohmann::json& document);
 
