@@ -5,9 +5,9 @@
 #include <cmath>
 #include <sstream>
 #include <limits>
-#include <mutex>
 
 #include "analysis/sampling.h"
+#include "boundary/point_record.h"
 #include "boundary/point_search.h"
 #include "engine/batch.h"
 #include "core/constants.h"
@@ -15,14 +15,32 @@
 namespace tumbledock::boundary {
 namespace {
 
-/// Runs independent point tasks on the engine; per task "" or the exception's message (the
-/// point or case then records it as its error).
-std::vector<std::string> RunTasks(long n, int threads, const std::function<void(long)>& task) {
+/// Runs independent tasks on the engine, task k filling slot k of `slots` (a point or a case, its
+/// `error` included: a task catches its own failure, so the whole record crosses MPI ranks).
+/// `finished(k)` follows each task, serialised; on rank 0 it sees every rank's tasks.
+template <typename Slot, typename Record, typename FromRecord>
+void RunTasks(Slot* slots, long n, int threads, const std::function<void(long)>& task,
+              Record record, FromRecord from_record, const std::function<void(long)>& finished) {
+  const engine::BatchCodec codec{
+      [&](long k) { return ToBytes(record(slots[k])); },
+      [&](long k, const std::string& bytes) { slots[k] = from_record(FromBytes(bytes)); }};
   engine::BatchOptions options;
   options.threads = threads;
-  std::vector<std::string> errors;
-  for (const engine::EvaluationStatus& s : engine::RunBatch(n, task, options)) errors.push_back(s.message);
-  return errors;
+  options.codec = &codec;
+  options.on_finished = finished;
+  engine::RethrowFirstFailure(engine::RunBatch(n, task, options));
+}
+
+/// "" when f returns, else the message of what it threw.
+std::string Failure(const std::function<void()>& f) {
+  try {
+    f();
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown exception";
+  }
 }
 
 /// Philox stream of the verification coordinates (distinct from every campaign stream).
@@ -61,23 +79,29 @@ class Runner {
   /// Root searches of the points [first, end), each warm-started from warm[i − first] (if any).
   void SearchPoints(long first, const std::vector<std::vector<std::vector<double>>>& warm) {
     const long n = static_cast<long>(run_.points.size()) - first;
-    const std::vector<std::string> errors = RunTasks(n, options_.threads, [&](long k) {
-      BoundaryPoint& p = run_.points[static_cast<std::size_t>(first + k)];
-      SearchRoot(s_, b_.spin, k < static_cast<long>(warm.size()) ? warm[static_cast<std::size_t>(k)]
-                                                               : std::vector<std::vector<double>>{},
-                 &p);
-      if (options_.progress) {
-        std::ostringstream note;
-        note << "point " << p.index << " (" << Describe(p.coordinates) << "): "
-             << ToString(p.root.status);
+    BoundaryPoint* points = run_.points.data() + first;
+    RunTasks(points, n, options_.threads, [&](long k) {
+      BoundaryPoint& p = points[k];
+      p.error = Failure([&] {
+        SearchRoot(s_, b_.spin, k < static_cast<long>(warm.size()) ? warm[static_cast<std::size_t>(k)]
+                                                                 : std::vector<std::vector<double>>{},
+                   &p);
+      });
+    }, PointRecord, PointFromRecord, [&](long k) {
+      if (!options_.progress) return;
+      const BoundaryPoint& p = points[k];
+      std::ostringstream note;
+      note << "point " << p.index << " (" << Describe(p.coordinates) << "): ";
+      if (!p.error.empty()) {
+        note << "failed: " << p.error;
+      } else {
+        note << ToString(p.root.status);
         if (p.root.HasRoot()) note << ", omega_crit = " << p.root.root << " deg/s";
-        note << " after " << p.root.evaluations << " spins, " << p.simulations
-             << " simulations (" << Elapsed() << " s)";
-        std::lock_guard<std::mutex> lock(progress_mutex_);  // observers are called serialised
-        engine::Note(options_.progress, note.str());
+        note << " after " << p.root.evaluations << " spins, " << p.simulations << " simulations";
       }
+      note << " (" << Elapsed() << " s)";
+      engine::Note(options_.progress, note.str());
     });
-    for (long k = 0; k < n; ++k) run_.points[static_cast<std::size_t>(first + k)].error = errors[static_cast<std::size_t>(k)];
   }
 
   /// Independent check (and correction after a counterexample) of the points [first, end) with a
@@ -92,24 +116,25 @@ class Runner {
       neighbour_worst.push_back(NeighbourWorstPoints(b_, run_.points, p.coordinates, i));
       before.push_back(p.simulations);
     }
-    const std::vector<std::string> errors = RunTasks(end - first, options_.threads, [&](long k) {
-      BoundaryPoint& p = run_.points[static_cast<std::size_t>(first + k)];
+    BoundaryPoint* points = run_.points.data() + first;
+    RunTasks(points, end - first, options_.threads, [&](long k) {
+      BoundaryPoint& p = points[k];
       if (!p.HasRoot()) return;
-      CheckAndCorrect(s_, neighbour_worst[static_cast<std::size_t>(k)], s_.seed, &p);
-      if (options_.progress && p.Corrected()) {
-        std::ostringstream note;
-        note << "point " << p.index << " corrected: omega_crit " << p.uncorrected_roots.front()
-             << " -> "
-             << (p.HasRoot() ? std::to_string(p.root.root) : std::string(ToString(p.root.status)))
-             << " deg/s (" << Elapsed() << " s)";
-        std::lock_guard<std::mutex> lock(progress_mutex_);
-        engine::Note(options_.progress, note.str());
-      }
+      const std::string error = Failure(
+          [&] { CheckAndCorrect(s_, neighbour_worst[static_cast<std::size_t>(k)], s_.seed, &p); });
+      if (p.error.empty()) p.error = error;
+    }, PointRecord, PointFromRecord, [&](long k) {
+      const BoundaryPoint& p = points[k];
+      if (!options_.progress || !p.Corrected()) return;
+      std::ostringstream note;
+      note << "point " << p.index << " corrected: omega_crit " << p.uncorrected_roots.front()
+           << " -> "
+           << (p.HasRoot() ? std::to_string(p.root.root) : std::string(ToString(p.root.status)))
+           << " deg/s (" << Elapsed() << " s)";
+      engine::Note(options_.progress, note.str());
     });
     for (long k = 0; k < end - first; ++k) {
-      BoundaryPoint& p = run_.points[static_cast<std::size_t>(first + k)];
-      if (p.error.empty()) p.error = errors[static_cast<std::size_t>(k)];
-      run_.check_simulations += p.simulations - before[static_cast<std::size_t>(k)];
+      run_.check_simulations += points[k].simulations - before[static_cast<std::size_t>(k)];
     }
   }
 
@@ -233,21 +258,20 @@ class Runner {
                   " skipped (fitted spin undefined or below min_spin_deg_s = " +
                   std::to_string(b_.verification.min_spin_deg_s) + "); ";
     const std::uint64_t seeds = kSurfaceCheckStream + static_cast<std::uint64_t>(round);
-    const std::vector<std::string> errors = RunTasks(
-        static_cast<long>(out.cases.size()), options_.threads, [&](long k) {
-          VerificationCase& c = out.cases[static_cast<std::size_t>(k)];
-          if (!std::isfinite(c.spin_deg_s) || c.spin_deg_s <= 0.0) {
-            c.error = "the fitted surface is undefined or not positive here";
-            return;
-          }
-          c.outcome = IndependentWorstCaseAtSpin(s_, c.coordinates, c.spin_deg_s,
-                                                 NeighbourWorstPoints(b_, run_.points, c.coordinates),
-                                                 StreamSeed(s_.seed, seeds, static_cast<std::uint64_t>(k)));
-          c.correct = c.outcome.saturated == c.expected_saturated;
-        });
-    for (std::size_t k = 0; k < out.cases.size(); ++k) {
-      VerificationCase& c = out.cases[k];
-      if (c.error.empty()) c.error = errors[k];
+    RunTasks(out.cases.data(), static_cast<long>(out.cases.size()), options_.threads, [&](long k) {
+      VerificationCase& c = out.cases[static_cast<std::size_t>(k)];
+      if (!std::isfinite(c.spin_deg_s) || c.spin_deg_s <= 0.0) {
+        c.error = "the fitted surface is undefined or not positive here";
+        return;
+      }
+      c.error = Failure([&] {
+        c.outcome = IndependentWorstCaseAtSpin(s_, c.coordinates, c.spin_deg_s,
+                                               NeighbourWorstPoints(b_, run_.points, c.coordinates),
+                                               StreamSeed(s_.seed, seeds, static_cast<std::uint64_t>(k)));
+        c.correct = c.outcome.saturated == c.expected_saturated;
+      });
+    }, CaseRecord, CaseFromRecord, {});
+    for (const VerificationCase& c : out.cases) {
       if (c.error.empty()) {
         ++out.ran;
         out.correct += c.correct;
@@ -298,7 +322,6 @@ class Runner {
   const BoundaryOptions& options_;
   BoundaryRun& run_;
   std::chrono::steady_clock::time_point start_;
-  std::mutex progress_mutex_;
 };
 
 }  // namespace

@@ -37,6 +37,12 @@ Run Search::MakeRun(Phase phase, int start) {
   return r;
 }
 
+engine::BatchOptions Search::SpreadBatch(const engine::BatchCodec& codec) const {
+  engine::BatchOptions spread = batch;
+  spread.codec = &codec;
+  return spread;
+}
+
 std::vector<double> Search::Clamp(std::vector<double> x) const {
   for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], box.lower[i], box.upper[i]);
   return x;

@@ -6,11 +6,14 @@
 ///  * optimiser_screening.cpp — warm starts, the shifted-Sobol screening and its derived twin;
 ///  * optimiser_polish.cpp — the derived points of the best so far, the derived polish and the
 ///    local polish starts;
-///  * optimiser_random_comparison.cpp — random sampling with the search's budget.
+///  * optimiser_random_comparison.cpp — random sampling with the search's budget;
+///  * optimiser_codec.cpp — how the parallel phases' runs cross MPI ranks.
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <nlopt.hpp>
 #include <string>
 #include <utility>
@@ -61,6 +64,18 @@ Evaluation EvaluateAt(Run& run, const std::vector<double>& x_asked);
 /// Runs `opt` from x and returns its stop reason; the objective's own exception is rethrown.
 std::string RunNlopt(nlopt::opt& opt, Run& run, std::vector<double> x);
 
+/// A phase's own per-point result beside its runs (the screening's projection, a polish's stop
+/// reason), carried across MPI ranks with them; both empty when there is none.
+struct ExtraSlot {
+  std::function<nlohmann::json(long index)> save;
+  std::function<void(long index, const nlohmann::json& value)> load;
+};
+
+/// The codec of a batch whose slot i is runs[i] (and extra's slot i): the runs' evaluations, stop
+/// requests and stop messages, bit for bit (optimiser_codec.cpp). Loading a run also tells its
+/// observer of each evaluation, so rank 0's journal and progress see every rank's work.
+engine::BatchCodec RunCodec(std::vector<Run>& runs, ExtraSlot extra = {});
+
 /// Bounds, evaluation budget (at least 1) and the settings' tolerances and time limit.
 void Configure(nlopt::opt& opt, const Box& box, const OptimiserSettings& s, long budget);
 
@@ -85,7 +100,7 @@ struct Search {
   const std::size_t n;  ///< coordinates
   /// The local polish runs: a local algorithm, a budget and at least one start.
   const bool polish;
-  engine::BatchOptions batch;
+  engine::BatchOptions batch;  ///< threads; no codec
   std::mutex observer_mutex;
 
   OptimiseResult result;
@@ -95,6 +110,8 @@ struct Search {
   std::vector<std::pair<std::size_t, std::size_t>> derived_by;
 
   Run MakeRun(Phase phase, int start);
+  /// `batch` with `codec`: a batch that spreads over MPI ranks (codec outlives the batch).
+  engine::BatchOptions SpreadBatch(const engine::BatchCodec& codec) const;
   /// x clamped into the box.
   std::vector<double> Clamp(std::vector<double> x) const;
   /// The best `count` distinct points of the history (not failed), best first.

@@ -83,9 +83,15 @@ void RunLocalPolish(Search& search) {
   std::vector<std::string> local_reasons(starts.size());
   // One start runs inline (engine/batch.h), so an objective that parallelises itself (design's
   // inner search) keeps the threads.
+  const engine::BatchCodec codec = RunCodec(
+      runs, {[&](long i) { return nlohmann::json(local_reasons[static_cast<std::size_t>(i)]); },
+             [&](long i, const nlohmann::json& j) {
+               local_reasons[static_cast<std::size_t>(i)] = j.get<std::string>();
+             }});
   engine::RethrowFirstFailure(engine::RunBatch(
       static_cast<long>(starts.size()),
-      [&](long i) { local_reasons[i] = search.RunPolish(runs[i], starts[i]); }, search.batch));
+      [&](long i) { local_reasons[i] = search.RunPolish(runs[i], starts[i]); },
+      search.SpreadBatch(codec)));
   for (std::size_t i = 0; i < runs.size(); ++i) {
     search.reasons.push_back("polish " + std::to_string(i) + " " + search.settings.local_algorithm +
                              ": " + local_reasons[i]);

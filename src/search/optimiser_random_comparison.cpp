@@ -13,6 +13,7 @@ void RunRandomComparison(Search& search) {
   const long budget = result.evaluations;
   std::vector<Run> runs(static_cast<std::size_t>(budget));
   for (Run& r : runs) r = search.MakeRun(Phase::kRandom, 0);
+  const engine::BatchCodec codec = RunCodec(runs);
   engine::RethrowFirstFailure(engine::RunBatch(budget, [&](long i) {
       std::vector<double> x(n);
       for (std::size_t k = 0; k < n; ++k) {
@@ -21,7 +22,7 @@ void RunRandomComparison(Search& search) {
         x[k] = box.lower[k] + u * (box.upper[k] - box.lower[k]);
       }
       EvaluateAt(runs[i], x);
-    }, search.batch));
+    }, search.SpreadBatch(codec)));
   for (long i = 0; i < budget; ++i) {
     Evaluation e = runs[i].evaluations.front();
     e.index = i;

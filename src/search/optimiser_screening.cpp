@@ -17,9 +17,11 @@ void RunWarmStarts(Search& search) {
   for (std::size_t i = 0; i < warm.size(); ++i) {
     warm[i] = search.MakeRun(Phase::kWarmStart, static_cast<int>(i));
   }
+  const engine::BatchCodec codec = RunCodec(warm);
   engine::RethrowFirstFailure(engine::RunBatch(
       static_cast<long>(warm.size()),
-      [&](long i) { EvaluateAt(warm[i], search.Clamp(options.warm_starts[i])); }, search.batch));
+      [&](long i) { EvaluateAt(warm[i], search.Clamp(options.warm_starts[i])); },
+      search.SpreadBatch(codec)));
   for (const Evaluation& e : options.prior) {
     search.result.history.push_back(e);
     search.result.history.back().phase = Phase::kWarmStart;
@@ -42,9 +44,12 @@ void RunScreening(Search& search, Phase phase, bool project, const std::string& 
   for (Run& r : runs) r = search.MakeRun(phase, 0);
   std::vector<std::size_t> used(runs.size(), 0);  // projection of each derived point
   // The first point (in index order) whose evaluation asks to stop: points after it are
-  // skipped, or dropped if a thread had already taken them, so the phase keeps exactly the
-  // points a one-thread run evaluates.
+  // skipped, or dropped if a thread (or another MPI rank, which sees only its own stops) had
+  // already taken them, so the phase keeps exactly the points a one-thread run evaluates.
   std::atomic<long> first_stop{s.screening};
+  const engine::BatchCodec codec = RunCodec(
+      runs, {[&](long i) { return nlohmann::json(used[static_cast<std::size_t>(i)]); },
+             [&](long i, const nlohmann::json& j) { used[static_cast<std::size_t>(i)] = j.get<std::size_t>(); }});
   const std::vector<engine::EvaluationStatus> statuses = engine::RunBatch(s.screening, [&](long i) {
       if (i > first_stop.load()) return;
       const std::vector<double> u =
@@ -67,7 +72,14 @@ void RunScreening(Search& search, Phase phase, bool project, const std::string& 
         while (i < seen && !first_stop.compare_exchange_weak(seen, i)) {
         }
       }
-    }, search.batch);
+    }, search.SpreadBatch(codec));
+  // Every point before the first stop ran on some rank; the stop is the first in index order.
+  for (long i = 0; i < s.screening; ++i) {
+    if (runs[static_cast<std::size_t>(i)].stop_requested) {
+      first_stop.store(i);
+      break;
+    }
+  }
   const long kept = std::min(first_stop.load() + 1, s.screening);
   engine::RethrowFirstFailure(statuses, kept);
   long evaluated = 0;

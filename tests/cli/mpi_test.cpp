@@ -1,5 +1,5 @@
-// The MPI backend end to end (engine/ranks.h, issue 16): `mpirun -np 3` gives the same journal and
-// the same numbers as the plain threaded run, and a worker rank killed mid-run leaves a journal
+// The MPI backend end to end (engine/ranks.h, issue 16): `mpirun -np 3` gives the same journals
+// and the same numbers as the plain threaded run for every kind whose evaluations it spreads, and a worker rank killed mid-run leaves a journal
 // that `--resume` (without MPI) completes to the same bytes.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -8,7 +8,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "run_tool.h"
 #include "support/studies.h"
@@ -67,56 +69,128 @@ json ResultWithoutTimes(const std::string& dir) {
   return WithoutTimes(json::parse(ReadText(dir + "/report.json")).at("result"));
 }
 
-TEST(Mpi, ThreeRanksGiveTheThreadedRunsJournalAndNumbers) {
-  const std::string dir = FreshDir("mpi-campaign");
-  const std::string study = WriteStudy(Campaign(40), dir);
-  const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
+/// Runs `study` threaded (2 threads) and over 3 ranks (1 thread each) and expects the same
+/// result (times aside) and the same bytes in each of `journals` (paths inside the output).
+void ExpectRanksGiveTheThreadedRun(const json& study, const std::vector<std::string>& journals) {
+  const std::string dir = FreshDir(study.at("name").get<std::string>());
+  const std::string file = WriteStudy(study, dir);
+  const ToolResult plain = RunTool("run '" + file + "' --quiet --threads 2 --out '" + dir + "/plain'");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + study +
-                               "' --quiet --threads 1 --out '" + dir + "/mpi'");
+  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + file +
+                                    "' --quiet --threads 1 --out '" + dir + "/mpi'");
   ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
-  EXPECT_EQ(ReadText(dir + "/mpi/cases.jsonl"), ReadText(dir + "/plain/cases.jsonl"));
+  for (const std::string& journal : journals) {
+    const std::string text = ReadText(dir + "/plain/" + journal);
+    EXPECT_FALSE(text.empty()) << journal;
+    EXPECT_EQ(ReadText(dir + "/mpi/" + journal), text) << journal;
+  }
   EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
   // Rank 0 alone wrote the folder; the other ranks' private folders are gone.
   EXPECT_TRUE(fs::is_empty(dir + "/tmp"));
 }
 
+/// A search over spin, its direction and the misalignment with short runs (some saturate).
+json SearchSection() {
+  return {{"uncertain",
+           {{"debris_spin_deg_s", {{"min", 2}, {"max", 20}}},
+            {"debris_spin_direction", {{"range", "sphere"}}},
+            {"misalignment_mm", {{"min", 0}, {"max", 4}}}}},
+          {"optimiser",
+           {{"algorithm", "DIRECT_L"}, {"screening", 9}, {"max_evaluations", 8},
+            {"local_algorithm", "BOBYQA"}, {"local_starts", 3}, {"local_evaluations", 5},
+            {"random_comparison", true}}}};
+}
+
+json SearchStudy(const std::string& kind) {
+  json s = Campaign(1, 150);
+  s["kind"] = kind;
+  s["name"] = "mpi-" + kind;
+  s.erase("campaign");
+  s["search"] = SearchSection();
+  return s;
+}
+
+TEST(Mpi, ThreeRanksGiveTheThreadedRunsJournalAndNumbers) {
+  ExpectRanksGiveTheThreadedRun(Campaign(40), {"cases.jsonl"});
+}
+
+// Every parallel phase of a search crosses ranks: warm starts none, the screening and its
+// principal-axis twin, the polish starts, the random comparison; the global phase runs on every
+// rank (NLopt's algorithms ask for one point at a time).
+TEST(Mpi, AWorstCaseSearchOverRanksGivesTheThreadedHistory) {
+  ExpectRanksGiveTheThreadedRun(SearchStudy("worstcase"), {"evaluations.jsonl"});
+}
+
+// The sizing table's rows are worst-case searches warm-started from the main one.
+TEST(Mpi, ASizingOverRanksGivesTheThreadedWheel) {
+  json s = SearchStudy("sizing");
+  s["search"]["sizing"] = {{"margin", 1.2}, {"spin_max_deg_s", {8, 20}}};
+  ExpectRanksGiveTheThreadedRun(s, {"evaluations.jsonl"});
+}
+
+// The design's curve and outer polish are sequential (each inner search warm-starts the next);
+// the inner searches spread.
+TEST(Mpi, ADesignOverRanksGivesTheThreadedWeights) {
+  json s = SearchStudy("design");
+  s["search"]["design"] = {{"R_wheel", {{"min", 30}, {"max", 1000}}},
+                           {"R_thrust", {{"min", 100}, {"max", 100}}},
+                           {"capture_time_limit_s", 150},
+                           {"capture_penalty_Nms", 10},
+                           {"curve_points", 3},
+                           {"outer_evaluations", 2}};
+  ExpectRanksGiveTheThreadedRun(s, {"evaluations.jsonl"});
+}
+
+// Boundary points, their independent checks and the verification cases cross ranks whole
+// (boundary/point_record.h); each point's inner search stops at its first saturating run.
+json SmallBoundary() {
+  json s = SearchStudy("boundary");
+  s["search"]["optimiser"]["random_comparison"] = false;
+  s["search"]["uncertain"].erase("debris_spin_deg_s");
+  s["search"]["uncertain"].erase("misalignment_mm");
+  s["boundary"] = {
+      {"coordinates", {{"misalignment_mm", {{"min", 0}, {"max", 4}, {"points", 4}}}}},
+      {"spin_deg_s",
+       {{"initial_lower", 4}, {"initial_upper", 16}, {"min", 0}, {"max", 40}, {"tolerance", 0.5},
+        {"max_evaluations", 10}}},
+      {"fit", {{"model", "tracking_plus_misalignment"}, {"cv_folds", 0}}},
+      {"verification", {{"points", 3}}}};
+  return s;
+}
+
+TEST(Mpi, ABoundaryOverRanksGivesTheThreadedPointsAndFit) {
+  ExpectRanksGiveTheThreadedRun(SmallBoundary(), {});
+}
+
+// One boundary point: its inner searches spread instead, and each stops at its first saturating
+// screening point in index order although the ranks see only their own stops.
+TEST(Mpi, AOnePointBoundaryStopsItsSearchesWhereTheThreadedRunDoes) {
+  json s = SmallBoundary();
+  s["name"] = "mpi-boundary-one-point";
+  s["boundary"]["coordinates"]["misalignment_mm"] = {{"min", 2.5}, {"max", 3}, {"points", 1}};
+  s["boundary"]["fit"] = {{"model", "polynomial"}, {"degree", 0}, {"cv_folds", 0}};
+  s["boundary"]["verification"]["points"] = 0;
+  ExpectRanksGiveTheThreadedRun(s, {});
+}
+
 TEST(Mpi, ASensitivityStudyOverRanksGivesTheSameIndices) {
-  const std::string dir = FreshDir("mpi-sensitivity");
   json s = Campaign(1);
   s["kind"] = "sensitivity";
   s["name"] = "mpi-sensitivity";
   s["campaign"].erase("cases");
   s["campaign"].erase("sampling");
   s["sensitivity"] = {{"base_samples", 16}, {"bootstrap", 20}};
-  const std::string study = WriteStudy(s, dir);
-  const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
-  ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + study +
-                               "' --quiet --threads 1 --out '" + dir + "/mpi'");
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
-  EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
+  ExpectRanksGiveTheThreadedRun(s, {});
 }
 
-// A feasibility study exercises every path at once: its Monte Carlo and sensitivity parts are
-// spread over the ranks, its nominal run and worst-case search run on every rank, and each part
-// writes its own folder (rank 0's; the others' private copies).
+// A feasibility study exercises every path at once: its Monte Carlo, worst-case and sensitivity
+// parts are spread over the ranks, its nominal run runs on every rank, and each part writes its
+// own folder (rank 0's; the others' private copies).
 TEST(Mpi, AFeasibilityStudyOverRanksGivesTheThreadedVerdictAndEvidence) {
-  const std::string dir = FreshDir("mpi-feasibility");
   json study = test_support::SmallFeasibilityStudy(true);
   study["name"] = "mpi-feasibility";
   study["sensitivity"] = {{"base_samples", 8}, {"bootstrap", 10}};
-  const std::string file = WriteStudy(study, dir);
-  const ToolResult plain = RunTool("run '" + file + "' --quiet --threads 2 --out '" + dir + "/plain'");
-  ASSERT_EQ(plain.exit_code, 0) << plain.output;
-  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + file +
-                               "' --quiet --threads 1 --out '" + dir + "/mpi'");
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
-  EXPECT_EQ(ReadText(dir + "/mpi/evidence.jsonl"), ReadText(dir + "/plain/evidence.jsonl"));
-  EXPECT_EQ(ReadText(dir + "/mpi/montecarlo/cases.jsonl"),
-            ReadText(dir + "/plain/montecarlo/cases.jsonl"));
-  EXPECT_EQ(ResultWithoutTimes(dir + "/mpi"), ResultWithoutTimes(dir + "/plain"));
-  EXPECT_TRUE(fs::is_empty(dir + "/tmp"));
+  ExpectRanksGiveTheThreadedRun(study, {"evidence.jsonl", "montecarlo/cases.jsonl"});
 }
 
 /// The pid of rank `rank` of a running `mpirun … --out <out>` (its environment names the rank).
