@@ -1,6 +1,7 @@
 // tumbledock: design-space exploration for capturing a tumbling, noncooperative debris object.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "app/commands.h"
 #include "core/error.h"
@@ -52,11 +53,16 @@ int main(int argc, char** argv) {
   report_cmd->add_option("dir", report_dir, "A run's output folder (holds report.json)")->required();
   report_cmd->add_flag("--quiet", report_quiet, "No progress output");
 
+  // Every rank reads the same command line and study, so a usage or input error is the same on
+  // each: rank 0 alone says it. Another error may be one rank's own (its node, its folder).
+  const bool coordinator = engine::WorldRanks().Coordinator();
+  const std::string who =
+      coordinator ? std::string() : "rank " + std::to_string(engine::WorldRanks().rank) + ": ";
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // CLI11's own exit codes (105, 106, ...) become ours: 0 for --help, 2 for bad usage.
-    app.exit(e);
+    if (coordinator) app.exit(e);
     return e.get_exit_code() == 0 ? app::kExitSuccess : app::kExitInvalidInput;
   }
 
@@ -66,10 +72,10 @@ int main(int argc, char** argv) {
     if (*validate_cmd) return app::Validate(validate_path, print_resolved);
     if (*report_cmd) return app::Report(report_dir, report_quiet);
   } catch (const ConfigError& e) {
-    std::cerr << "error: invalid input\n" << e.what() << "\n";
+    if (coordinator) std::cerr << "error: invalid input\n" << e.what() << "\n";
     return app::kExitInvalidInput;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << who << "error: " << e.what() << "\n";
     // The other ranks may wait for this one in a batch: end them all.
     if (engine::WorldRanks().Distributed()) engine::AbortRun(app::kExitFailure);
     return app::kExitFailure;

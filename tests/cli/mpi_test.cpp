@@ -193,6 +193,21 @@ TEST(Mpi, AFeasibilityStudyOverRanksGivesTheThreadedVerdictAndEvidence) {
   ExpectRanksGiveTheThreadedRun(study, {"evidence.jsonl", "montecarlo/cases.jsonl"});
 }
 
+TEST(Mpi, AnInvalidStudyIsRefusedOnceWithTheExitCodeOfOneProcess) {
+  const std::string dir = FreshDir("mpi-invalid");
+  json s = Campaign(10);
+  s["campaign"]["cases"] = -3;
+  const std::string file = WriteStudy(s, dir);
+  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + file +
+                                    "' --quiet --out '" + dir + "/out'");
+  EXPECT_EQ(mpi.exit_code, 2) << mpi.output;
+  const std::string::size_type first = mpi.output.find("error: invalid input");
+  ASSERT_NE(first, std::string::npos) << mpi.output;
+  EXPECT_EQ(mpi.output.find("error: invalid input", first + 1), std::string::npos)
+      << "every rank said it: " << mpi.output;
+  EXPECT_NE(mpi.output.find("/campaign/cases"), std::string::npos) << mpi.output;
+}
+
 /// The pid of rank `rank` of a running `mpirun … --out <out>` (its environment names the rank).
 long RankPid(const std::string& out, int rank) {
   for (const auto& e : fs::directory_iterator("/proc")) {
