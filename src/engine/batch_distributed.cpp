@@ -5,8 +5,9 @@
 // Messages (MPI_BYTE): a rank's results, kTagResult, [count][count × item] — each one also asks
 // for the next chunk (count 0: the first asks); rank 0's answer, kTagAssign, [first][count] (count
 // 0: no more work); after the batch one broadcast of every item. An item: [index][state][message]
-// [codec bytes]. A worker keeps kQueued requests open, so it always holds its next chunk while it
-// works: it never waits for rank 0, which answers only between its own evaluations.
+// [codec bytes]. A worker keeps kQueued requests open, so while the queue is long it holds its
+// next chunk as it works and never waits for rank 0; in the queue's tail rank 0 holds a busy
+// worker's second request back, so the last chunks go to ranks that are free.
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -184,25 +185,48 @@ std::vector<EvaluationStatus> Coordinate(long n, const std::function<void(long)>
     next += count;
     return count;
   };
-  // One rank's results (each also a request): load them, observe them, answer with a chunk.
+  // Requests each worker has open (its first kQueued asks, then each of its results) and chunks
+  // it holds. A chunk is handed out ahead of need only while the queue is long: in its tail a chunk
+  // queued behind a running one waits there while other ranks idle (a 4-point boundary over two
+  // ranks: efficiency 0.73 against two threads when every request was answered at once).
+  std::vector<int> open(static_cast<std::size_t>(size), 0), held(static_cast<std::size_t>(size), 0);
+  const auto ahead = [&] { return n - next >= 2L * size * worker_chunk; };
+  const auto serve = [&](int source) {
+    const std::size_t s = static_cast<std::size_t>(source);
+    while (open[s] > 0 && (held[s] == 0 || ahead() || next == n || Cancelled(options))) {
+      long first = 0;
+      const long count = take(worker_chunk, &first);
+      Writer w;
+      w.Int(first);
+      w.Int(count);
+      Send(w.bytes(), source, kTagAssign);
+      --open[s];
+      if (count > 0) {
+        ++held[s];
+      } else if (++stops[s] == kQueued) {
+        --working;  // every request it had open is answered "no more work"
+      }
+    }
+  };
+  // Requests held back are answered once their rank is free or the queue is empty.
+  const auto serve_all = [&] {
+    for (int source = 1; source < size; ++source) serve(source);
+  };
+  // One rank's results (each also a request): load them, observe them, answer.
   const auto answer = [&]() {
     int source = 0;
     const std::string message = Receive(MPI_ANY_SOURCE, kTagResult, &source);
     Reader r(message);
-    for (std::int64_t k = r.Int(); k > 0; --k) {
+    const std::int64_t results = r.Int();
+    for (std::int64_t k = results; k > 0; --k) {
       const long i = ReadItem(&r, *options.codec, &statuses);
       if (statuses[static_cast<std::size_t>(i)].state != EvaluationStatus::State::kSkipped) {
         observer.Finished(i);
       }
     }
-    long first = 0;
-    const long count = take(worker_chunk, &first);
-    Writer w;
-    w.Int(first);
-    w.Int(count);
-    Send(w.bytes(), source, kTagAssign);
-    // A worker has kQueued requests open when it is told to stop: it gets kQueued answers 0.
-    if (count == 0 && ++stops[static_cast<std::size_t>(source)] == kQueued) --working;
+    if (results > 0) --held[static_cast<std::size_t>(source)];
+    ++open[static_cast<std::size_t>(source)];
+    serve_all();
   };
   const auto pending = [] {
     int flag = 0;
@@ -223,6 +247,7 @@ std::vector<EvaluationStatus> Coordinate(long n, const std::function<void(long)>
       }
     }
     own_count = take(own_chunk, &own_first);
+    serve_all();  // the queue may have just emptied
     if (own_count > 0) {
       own = std::async(std::launch::async, [&, first = own_first, count = own_count] {
         EvaluateRange(first, count, evaluate, threads, options.cancel, &statuses);
