@@ -89,7 +89,9 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
              const RunOptions& given) {
   const study::StudyKindInfo& kind = study::InfoOf(s.kind);
   if (given.resume && !kind.resumable) {
-    throw ConfigError(path, "/kind", "--resume applies to montecarlo and sweep studies only");
+    throw ConfigError(path, "/kind",
+                      "--resume applies to montecarlo, sweep, worstcase, design, sizing, boundary "
+                      "and feasibility studies, not to " + std::string(kind.name));
   }
   // Rank 0 alone writes the folder and talks to the user; the others work in a private copy.
   RunOptions options = given;

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/progress_printer.h"
+#include "app/restart_journal.h"
 #include "app/run_job.h"
 #include "feasibility/part_quality.h"
 #include "report/html_report.h"
@@ -175,7 +176,9 @@ void RunPart(const study::FeasibilityPart& part, const RunContext& context, Comp
   pc.directory = dir;
   pc.label = sub.name;
   pc.progress = ProgressPrinter(sub.name, context.quiet);
-  pc.resume = false;
+  // A part resumes from its own journal; a part the killed run had not reached starts afresh.
+  pc.resume = context.resume && (HasRestartJournal(dir) ||
+                                 fs::exists(fs::path(dir) / analysis::kStudyCopyFile));
   pc.study_text = sub.resolved.dump();
   pc.threads = study::InfoOf(sub.kind).threaded ? context.threads : 1;
   report::OutputTarget target{dir, study::ToString(sub.kind), sub.name, sub.resolved, {}};

@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "app/evaluation_journal.h"
+#include "app/restart_journal.h"
 #include "scenario/case_parameters.h"
 #include "scenario/run_quantity.h"
 
@@ -139,7 +140,29 @@ std::string Summary(const study::SensitivityJob&, const analysis::SensitivityRes
   return o.str();
 }
 
-search::WorstCaseSettings SearchSettings(const study::SearchJob& job) { return job.Settings(); }
+/// The study's search settings, every inner search consulting and feeding the restart journal.
+search::WorstCaseSettings SearchSettings(const study::SearchJob& job, RestartJournal* restart) {
+  search::WorstCaseSettings s = job.Settings();
+  s.cache = &restart->cache();
+  return s;
+}
+
+void NoteResumed(const RunContext& c, const RestartJournal& restart) {
+  if (c.resume) {
+    engine::Note(c.progress, "resuming: " + std::to_string(restart.Loaded()) + " answers in " +
+                                 kRestartFile + (restart.Dropped() > 0
+                                                     ? " (" + std::to_string(restart.Dropped()) +
+                                                           " torn line(s) dropped)"
+                                                     : std::string()));
+  }
+}
+
+void NoteReplayed(const RunContext& c, RestartJournal& restart) {
+  if (!c.resume) return;
+  // Hits count a point a search asks for twice too (answered once, as a fresh run does).
+  engine::Note(c.progress, std::to_string(restart.cache().Hits()) +
+                               " evaluations replayed from " + kRestartFile + ", not simulated");
+}
 
 }  // namespace
 
@@ -178,31 +201,49 @@ analysis::CampaignRun Run(const study::CampaignJob& job, const RunContext& c) {
 }
 
 search::CheckedWorstCase Run(const study::WorstCaseJob& job, const RunContext& c) {
+  RestartJournal restart(c.directory, c.study_text, c.resume);
+  NoteResumed(c, restart);
+  const search::WorstCaseSettings settings = SearchSettings(job, &restart);
   search::CheckedWorstCase out;
   {
     EvaluationJournal journal(c.directory, c.progress);
-    out.found = search::FindWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
-                                      job.seed, c.threads, journal.Observer());
+    out.found = search::FindWorstCase(job.simulation, job.search.uncertain, settings, job.seed,
+                                      c.threads, journal.Observer());
   }
   engine::Note(c.progress, "independent check of the worst case ...");
-  out.check = search::CheckWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
-                                     out.found, job.seed, c.threads);
+  out.check = search::CheckWorstCase(job.simulation, job.search.uncertain, settings, out.found,
+                                     job.seed, c.threads);
+  NoteReplayed(c, restart);
   return out;
 }
 
 search::DesignResult Run(const study::DesignJob& job, const RunContext& c) {
+  RestartJournal restart(c.directory, c.study_text, c.resume);
+  NoteResumed(c, restart);
   EvaluationJournal journal(c.directory, c.progress);
-  return search::OptimiseDesign(job.simulation, job.search.uncertain, job.search.design,
-                                SearchSettings(job), job.seed, c.threads, journal.Observer());
+  search::DesignResult r = search::OptimiseDesign(job.simulation, job.search.uncertain,
+                                                  job.search.design, SearchSettings(job, &restart),
+                                                  job.seed, c.threads, journal.Observer());
+  NoteReplayed(c, restart);
+  return r;
 }
 
 search::SizingResult Run(const study::SizingJob& job, const RunContext& c) {
+  RestartJournal restart(c.directory, c.study_text, c.resume);
+  NoteResumed(c, restart);
   EvaluationJournal journal(c.directory, c.progress);
-  return search::SizeWheel(job.simulation, job.search.uncertain, job.search.sizing,
-                           SearchSettings(job), job.seed, c.threads, journal.Observer());
+  search::SizingResult r = search::SizeWheel(job.simulation, job.search.uncertain, job.search.sizing,
+                                             SearchSettings(job, &restart), job.seed, c.threads,
+                                             journal.Observer());
+  NoteReplayed(c, restart);
+  return r;
 }
 
-boundary::BoundaryRun Run(const boundary::BoundaryJob& job, const RunContext& c) {
+boundary::BoundaryRun Run(const boundary::BoundaryJob& given, const RunContext& c) {
+  RestartJournal restart(c.directory, c.study_text, c.resume);
+  NoteResumed(c, restart);
+  boundary::BoundaryJob job = given;
+  job.cache = &restart.cache();
   boundary::BoundaryOptions o;
   o.threads = c.threads;
   o.progress = c.progress;
@@ -210,7 +251,9 @@ boundary::BoundaryRun Run(const boundary::BoundaryJob& job, const RunContext& c)
                                std::to_string(o.threads) + " thread(s), then the fit and " +
                                std::to_string(2 * job.boundary.verification.points) +
                                " verification runs");
-  return boundary::RunBoundaryStudy(job, o);
+  boundary::BoundaryRun run = boundary::RunBoundaryStudy(job, o);
+  NoteReplayed(c, restart);
+  return run;
 }
 
 int RunJob(const study::StudyJob& job, const report::OutputTarget& target,

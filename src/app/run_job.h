@@ -34,9 +34,9 @@ struct RunContext {
   int threads = 1;        ///< engine threads (≥ 1)
   bool quiet = false;     ///< no messages on stderr
   engine::ProgressObserver progress;  ///< app/progress_printer.h (empty: quiet)
-  bool resume = false;    ///< campaigns: keep the journal's finished cases
+  bool resume = false;    ///< keep the journal's finished cases (campaigns) or answers (restart.jsonl)
   long stop_after = -1;   ///< campaigns, testing aid: stop after this many new cases (−1: all)
-  std::string study_text; ///< the resolved study: a campaign journal compares it on resume
+  std::string study_text; ///< the resolved study: a journal compares it on resume
 };
 
 scenario::SimulationRun Run(const study::SimulationJob& job, const RunContext& context);

@@ -31,6 +31,7 @@
 #include "boundary/root_finder.h"
 #include "boundary/surface_fit.h"
 #include "scenario/simulation_spec.h"
+#include "search/evaluation_cache.h"
 #include "search/search_settings.h"
 
 namespace tumbledock::boundary {
@@ -122,6 +123,9 @@ struct BoundaryJob {
   BoundarySpec boundary;
   /// The controller believes each case's true misalignment (scenario/case_parameters.h).
   bool assumed_misalignment_follows_true = true;
+  /// Not from the study: the run's restart journal, if any (search/evaluation_cache.h), which
+  /// every inner search consults and feeds.
+  search::EvaluationCache* cache = nullptr;
 };
 
 }  // namespace tumbledock::boundary

@@ -24,6 +24,7 @@ search::WorstCaseSettings InnerSettings(const BoundaryJob& s) {
   ws.stop_above_wheel_momentum = b.wheel_momentum_max * (1.0 + b.stop_margin);
   ws.stop_at_first_saturation = b.stop_at_first_saturation;
   ws.assumed_misalignment_follows_true = s.assumed_misalignment_follows_true;
+  ws.cache = s.cache;
   return ws;
 }
 

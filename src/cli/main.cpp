@@ -25,8 +25,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
   run_cmd->add_flag("--resume", run.resume,
-                    "Campaigns: run only the cases missing from OUT/cases.jsonl (refused when "
-                    "the study changed)");
+                    "Continue a stopped run in OUT: a campaign runs only the cases missing from "
+                    "cases.jsonl; a search, design, sizing, boundary or feasibility study replays "
+                    "the evaluations in restart.jsonl instead of simulating them (refused when the "
+                    "study changed)");
   run_cmd->add_option("--stop-after", run.stop_after,
                       "Campaigns, for tests: stop after this many new cases")
       ->check(CLI::NonNegativeNumber);

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "search/evaluation_cache.h"
 #include "search/search_settings.h"
 
 namespace tumbledock::search {
@@ -50,6 +51,7 @@ struct Evaluation {
   std::vector<double> x;
   double value = 0.0;          ///< as NLopt saw it (finite)
   bool failed = false;
+  bool stop = false;           ///< the objective asked the search to stop here
   nlohmann::json detail;
   nlohmann::json ToJson() const;
 };
@@ -84,6 +86,10 @@ struct OptimiseOptions {
   /// principal axis, search/principal_spin.h). Empty, or no projection returns a point: no phase.
   using Projection = std::function<std::optional<std::vector<double>>(const std::vector<double>&)>;
   std::vector<Projection> projections;
+  /// Optional: answers already made (a resumed run's journal) and where new ones go; `identity`
+  /// names the objective among the caches' others (search/evaluation_cache.h).
+  EvaluationCache* cache = nullptr;
+  std::string identity;
 };
 
 struct OptimiseResult {

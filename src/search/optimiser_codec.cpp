@@ -12,7 +12,7 @@ using nlohmann::json;
 
 json EvaluationRecord(const Evaluation& e) {
   return {{"i", e.index}, {"p", static_cast<int>(e.phase)}, {"s", e.start}, {"x", e.x},
-          {"v", e.value}, {"f", e.failed}, {"d", e.detail}};
+          {"v", e.value}, {"f", e.failed}, {"stop", e.stop}, {"d", e.detail}};
 }
 
 Evaluation EvaluationFromRecord(const json& j) {
@@ -23,6 +23,7 @@ Evaluation EvaluationFromRecord(const json& j) {
   e.x = j.at("x").get<std::vector<double>>();
   e.value = j.at("v").get<double>();
   e.failed = j.at("f").get<bool>();
+  e.stop = j.at("stop").get<bool>();
   e.detail = j.at("d");
   return e;
 }
@@ -49,6 +50,12 @@ engine::BatchCodec RunCodec(std::vector<Run>& runs, ExtraSlot extra) {
     run.stop_requested = j.at("stop").get<bool>();
     run.stop_message = j.at("why").get<std::string>();
     if (extra.load) extra.load(i, j.at("extra"));
+    // Another rank's answers go into this rank's restart journal too: rank 0's is the run's.
+    if (EvaluationCache* cache = run.options->cache) {
+      for (const Evaluation& e : run.evaluations) {
+        cache->Record(EvaluationCache::Key(run.options->identity, e.x), {e.value, e.failed, e.stop, e.detail});
+      }
+    }
     // The observer sees what another rank evaluated as it arrives, as it sees its own.
     if (*run.observer) {
       const std::lock_guard<std::mutex> lock(*run.observer_mutex);

@@ -72,7 +72,16 @@ Evaluation EvaluateAt(Run& run, const std::vector<double>& x_asked) {
     }
   }
   e.x = x;
-  ObjectiveValue v = (*run.objective)(x);
+  // An answer already in the restart journal is not simulated again (search/evaluation_cache.h).
+  EvaluationCache* cache = run.options->cache;
+  const std::string key = cache != nullptr ? EvaluationCache::Key(run.options->identity, x) : "";
+  const std::optional<CachedAnswer> known = cache != nullptr ? cache->Find(key) : std::nullopt;
+  ObjectiveValue v;
+  if (known) {
+    v = {known->value, known->failed, known->detail, known->stop};
+  } else {
+    v = (*run.objective)(x);
+  }
   e.failed = v.failed;
   if (!std::isfinite(v.value)) {
     v.value = run.options->failure_value;
@@ -81,6 +90,9 @@ Evaluation EvaluateAt(Run& run, const std::vector<double>& x_asked) {
   }
   e.value = v.value;
   e.detail = std::move(v.detail);
+  e.stop = v.stop;
+  // Kept as the search saw it (after the guards), so a replay goes through them unchanged.
+  if (cache != nullptr && !known) cache->Record(key, {e.value, e.failed, e.stop, e.detail});
   if (v.stop) {
     run.stop_requested = true;
     if (e.detail.contains("stop_message")) run.stop_message = e.detail["stop_message"];

@@ -172,6 +172,27 @@ PointOutcome EvaluatePoint(const scenario::SimulationSpec& base, const Uncertain
   return p;
 }
 
+namespace {
+
+/// What a point's outcome depends on besides x and the base spec (EvaluatePoint): the set with
+/// its fixed values and the settings that shape a run — the restart journal's objective identity.
+std::string ObjectiveIdentity(const UncertainSet& set, const WorstCaseSettings& settings) {
+  json parameters = json::array();
+  for (const SearchParameter& p : set.parameters) {
+    parameters.push_back({p.name, static_cast<int>(p.shape), p.lower, p.upper, p.fixed});
+  }
+  const auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  return json{{"worst_case", parameters},
+              {"stop_above", optional(settings.stop_above_wheel_momentum)},
+              {"runaway", optional(settings.runaway_wheel_momentum)},
+              {"runaway_factor", settings.runaway_factor},
+              {"stop_at_first_saturation", settings.stop_at_first_saturation},
+              {"assumed_follows_true", settings.assumed_misalignment_follows_true}}
+      .dump();
+}
+
+}  // namespace
+
 WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
                               const WorstCaseSettings& settings, std::uint64_t seed, int threads,
                               const Progress& progress) {
@@ -201,6 +222,8 @@ WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const Uncert
   if (!settings.warm_starts.empty()) o.initial_x = settings.warm_starts.front();
   // The best points with the spin moved onto a principal axis (search/principal_spin.h).
   o.projections = PrincipalSpinProjections(base, set);
+  o.cache = settings.cache;
+  if (o.cache != nullptr) o.identity = ObjectiveIdentity(set, settings);
 
   WorstCaseResult r;
   r.search = Optimise(objective, box, o, progress);

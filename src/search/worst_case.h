@@ -66,6 +66,9 @@ struct WorstCaseSettings {
   bool assumed_misalignment_follows_true = true;
   /// Points x to evaluate first and polish from (a previous worst point: warm start).
   std::vector<std::vector<double>> warm_starts;
+  /// Optional: the run's restart journal (search/evaluation_cache.h). One cache serves one base
+  /// spec: its keys name the set and the settings above, not the base.
+  EvaluationCache* cache = nullptr;
 };
 
 /// One evaluated point's physics (also the `detail` of its history record).

@@ -12,6 +12,10 @@ add_dependencies(cli_hostile_text_test tumbledock)
 tumbledock_add_test(cli_probabilistic_study_test SOURCES probabilistic_study_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_probabilistic_study_test tumbledock)
+# Every kind killed and resumed (restart.jsonl).
+tumbledock_add_test(cli_resume_test SOURCES resume_test.cpp
+  DEPS nlohmann_json::nlohmann_json tumbledock::test_support)
+add_dependencies(cli_resume_test tumbledock)
 # The MPI backend end to end (needs mpirun: openmpi-bin).
 if(TUMBLEDOCK_MPI AND MPIEXEC_EXECUTABLE)
   tumbledock_add_test(cli_mpi_test SOURCES mpi_test.cpp

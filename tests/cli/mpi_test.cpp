@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "report_compare.h"
 #include "run_tool.h"
 #include "support/studies.h"
 
@@ -30,43 +31,10 @@ std::string Mpirun(int ranks, const std::string& tmp) {
          std::to_string(ranks) + " " + ToolPath();
 }
 
-/// A campaign of short runs over spin and misalignment (saturating and converging ones).
-json Campaign(long cases, double duration_s = 200) {
-  return json{{"schema_version", 1},
-              {"kind", "montecarlo"},
-              {"name", "mpi-campaign"},
-              {"seed", 3},
-              {"actuators", {{"wheel_momentum_max_Nms", 1.0}}},
-              {"control", {{"sdre", {{"R_wheel", 150}, {"R_thrust", 100}}}}},
-              {"simulation", {{"duration_s", duration_s}, {"output_step_s", 10}}},
-              {"campaign",
-               {{"cases", cases},
-                {"sampling", "random"},
-                {"parameters",
-                 {{"debris_spin_deg_s", {{"distribution", "uniform"}, {"min", 0}, {"max", 25}}},
-                  {"misalignment_mm", {{"distribution", "uniform"}, {"min", 0}, {"max", 4}}}}}}}};
-}
-
 std::string WriteStudy(const json& study, const std::string& dir) {
   const std::string file = dir + "/study.json";
   std::ofstream(file) << study.dump(1);
   return file;
-}
-
-/// `j` without its wall-clock times (every key that holds one), recursively.
-json WithoutTimes(json j) {
-  if (j.is_object()) {
-    for (const char* key : {"wall_time_s", "cases_per_second", "evaluations_per_second"}) j.erase(key);
-    for (auto& [key, value] : j.items()) value = WithoutTimes(value);
-  } else if (j.is_array()) {
-    for (json& value : j) value = WithoutTimes(value);
-  }
-  return j;
-}
-
-/// report.json's result of a run folder, without its wall-clock times.
-json ResultWithoutTimes(const std::string& dir) {
-  return WithoutTimes(json::parse(ReadText(dir + "/report.json")).at("result"));
 }
 
 /// Runs `study` threaded (2 threads) and over 3 ranks (1 thread each) and expects the same
@@ -89,41 +57,20 @@ void ExpectRanksGiveTheThreadedRun(const json& study, const std::vector<std::str
   EXPECT_TRUE(fs::is_empty(dir + "/tmp"));
 }
 
-/// A search over spin, its direction and the misalignment with short runs (some saturate).
-json SearchSection() {
-  return {{"uncertain",
-           {{"debris_spin_deg_s", {{"min", 2}, {"max", 20}}},
-            {"debris_spin_direction", {{"range", "sphere"}}},
-            {"misalignment_mm", {{"min", 0}, {"max", 4}}}}},
-          {"optimiser",
-           {{"algorithm", "DIRECT_L"}, {"screening", 9}, {"max_evaluations", 8},
-            {"local_algorithm", "BOBYQA"}, {"local_starts", 3}, {"local_evaluations", 5},
-            {"random_comparison", true}}}};
-}
-
-json SearchStudy(const std::string& kind) {
-  json s = Campaign(1, 150);
-  s["kind"] = kind;
-  s["name"] = "mpi-" + kind;
-  s.erase("campaign");
-  s["search"] = SearchSection();
-  return s;
-}
-
 TEST(Mpi, ThreeRanksGiveTheThreadedRunsJournalAndNumbers) {
-  ExpectRanksGiveTheThreadedRun(Campaign(40), {"cases.jsonl"});
+  ExpectRanksGiveTheThreadedRun(test_support::SmallCampaignStudy("mpi-campaign", 40), {"cases.jsonl"});
 }
 
 // Every parallel phase of a search crosses ranks: warm starts none, the screening and its
 // principal-axis twin, the polish starts, the random comparison; the global phase runs on every
 // rank (NLopt's algorithms ask for one point at a time).
 TEST(Mpi, AWorstCaseSearchOverRanksGivesTheThreadedHistory) {
-  ExpectRanksGiveTheThreadedRun(SearchStudy("worstcase"), {"evaluations.jsonl"});
+  ExpectRanksGiveTheThreadedRun(test_support::SmallSearchStudy("worstcase", "mpi-worstcase"), {"evaluations.jsonl"});
 }
 
 // The sizing table's rows are worst-case searches warm-started from the main one.
 TEST(Mpi, ASizingOverRanksGivesTheThreadedWheel) {
-  json s = SearchStudy("sizing");
+  json s = test_support::SmallSearchStudy("sizing", "mpi-sizing");
   s["search"]["sizing"] = {{"margin", 1.2}, {"spin_max_deg_s", {8, 20}}};
   ExpectRanksGiveTheThreadedRun(s, {"evaluations.jsonl"});
 }
@@ -131,7 +78,7 @@ TEST(Mpi, ASizingOverRanksGivesTheThreadedWheel) {
 // The design's curve and outer polish are sequential (each inner search warm-starts the next);
 // the inner searches spread.
 TEST(Mpi, ADesignOverRanksGivesTheThreadedWeights) {
-  json s = SearchStudy("design");
+  json s = test_support::SmallSearchStudy("design", "mpi-design");
   s["search"]["design"] = {{"R_wheel", {{"min", 30}, {"max", 1000}}},
                            {"R_thrust", {{"min", 100}, {"max", 100}}},
                            {"capture_time_limit_s", 150},
@@ -143,29 +90,14 @@ TEST(Mpi, ADesignOverRanksGivesTheThreadedWeights) {
 
 // Boundary points, their independent checks and the verification cases cross ranks whole
 // (boundary/point_record.h); each point's inner search stops at its first saturating run.
-json SmallBoundary() {
-  json s = SearchStudy("boundary");
-  s["search"]["optimiser"]["random_comparison"] = false;
-  s["search"]["uncertain"].erase("debris_spin_deg_s");
-  s["search"]["uncertain"].erase("misalignment_mm");
-  s["boundary"] = {
-      {"coordinates", {{"misalignment_mm", {{"min", 0}, {"max", 4}, {"points", 4}}}}},
-      {"spin_deg_s",
-       {{"initial_lower", 4}, {"initial_upper", 16}, {"min", 0}, {"max", 40}, {"tolerance", 0.5},
-        {"max_evaluations", 10}}},
-      {"fit", {{"model", "tracking_plus_misalignment"}, {"cv_folds", 0}}},
-      {"verification", {{"points", 3}}}};
-  return s;
-}
-
 TEST(Mpi, ABoundaryOverRanksGivesTheThreadedPointsAndFit) {
-  ExpectRanksGiveTheThreadedRun(SmallBoundary(), {});
+  ExpectRanksGiveTheThreadedRun(test_support::SmallBoundaryStudy("mpi-boundary"), {});
 }
 
 // One boundary point: its inner searches spread instead, and each stops at its first saturating
 // screening point in index order although the ranks see only their own stops.
 TEST(Mpi, AOnePointBoundaryStopsItsSearchesWhereTheThreadedRunDoes) {
-  json s = SmallBoundary();
+  json s = test_support::SmallBoundaryStudy("mpi-boundary");
   s["name"] = "mpi-boundary-one-point";
   s["boundary"]["coordinates"]["misalignment_mm"] = {{"min", 2.5}, {"max", 3}, {"points", 1}};
   s["boundary"]["fit"] = {{"model", "polynomial"}, {"degree", 0}, {"cv_folds", 0}};
@@ -174,7 +106,7 @@ TEST(Mpi, AOnePointBoundaryStopsItsSearchesWhereTheThreadedRunDoes) {
 }
 
 TEST(Mpi, ASensitivityStudyOverRanksGivesTheSameIndices) {
-  json s = Campaign(1);
+  json s = test_support::SmallCampaignStudy("mpi-sensitivity", 1);
   s["kind"] = "sensitivity";
   s["name"] = "mpi-sensitivity";
   s["campaign"].erase("cases");
@@ -195,7 +127,7 @@ TEST(Mpi, AFeasibilityStudyOverRanksGivesTheThreadedVerdictAndEvidence) {
 
 TEST(Mpi, AnInvalidStudyIsRefusedOnceWithTheExitCodeOfOneProcess) {
   const std::string dir = FreshDir("mpi-invalid");
-  json s = Campaign(10);
+  json s = test_support::SmallCampaignStudy("mpi-invalid", 10);
   s["campaign"]["cases"] = -3;
   const std::string file = WriteStudy(s, dir);
   const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + file +
@@ -226,7 +158,7 @@ long RankPid(const std::string& out, int rank) {
 
 TEST(Mpi, AKilledWorkerLeavesAJournalThatResumeCompletes) {
   const std::string dir = FreshDir("mpi-kill");
-  const std::string study = WriteStudy(Campaign(300, 600), dir);
+  const std::string study = WriteStudy(test_support::SmallCampaignStudy("mpi-kill", 300, 600), dir);
   const ToolResult plain = RunTool("run '" + study + "' --quiet --threads 2 --out '" + dir + "/plain'");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   const std::string out = dir + "/killed";

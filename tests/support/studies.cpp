@@ -16,6 +16,53 @@ nlohmann::json NominalSimulationStudy(const std::string& name) {
   return study;
 }
 
+nlohmann::json SmallCampaignStudy(const std::string& name, long cases, double duration_s) {
+  using nlohmann::json;
+  return json{{"schema_version", 1},
+              {"kind", "montecarlo"},
+              {"name", name},
+              {"seed", 3},
+              {"actuators", {{"wheel_momentum_max_Nms", 1.0}}},
+              {"control", {{"sdre", {{"R_wheel", 150}, {"R_thrust", 100}}}}},
+              {"simulation", {{"duration_s", duration_s}, {"output_step_s", 10}}},
+              {"campaign",
+               {{"cases", cases},
+                {"sampling", "random"},
+                {"parameters",
+                 {{"debris_spin_deg_s", {{"distribution", "uniform"}, {"min", 0}, {"max", 25}}},
+                  {"misalignment_mm", {{"distribution", "uniform"}, {"min", 0}, {"max", 4}}}}}}}};
+}
+
+nlohmann::json SmallSearchStudy(const std::string& kind, const std::string& name) {
+  nlohmann::json s = SmallCampaignStudy(name, 1, 150);
+  s["kind"] = kind;
+  s.erase("campaign");
+  s["search"] = {{"uncertain",
+                  {{"debris_spin_deg_s", {{"min", 2}, {"max", 20}}},
+                   {"debris_spin_direction", {{"range", "sphere"}}},
+                   {"misalignment_mm", {{"min", 0}, {"max", 4}}}}},
+                 {"optimiser",
+                  {{"algorithm", "DIRECT_L"}, {"screening", 9}, {"max_evaluations", 8},
+                   {"local_algorithm", "BOBYQA"}, {"local_starts", 3}, {"local_evaluations", 5},
+                   {"random_comparison", true}}}};
+  return s;
+}
+
+nlohmann::json SmallBoundaryStudy(const std::string& name) {
+  nlohmann::json s = SmallSearchStudy("boundary", name);
+  s["search"]["optimiser"]["random_comparison"] = false;
+  s["search"]["uncertain"].erase("debris_spin_deg_s");
+  s["search"]["uncertain"].erase("misalignment_mm");
+  s["boundary"] = {
+      {"coordinates", {{"misalignment_mm", {{"min", 0}, {"max", 4}, {"points", 4}}}}},
+      {"spin_deg_s",
+       {{"initial_lower", 4}, {"initial_upper", 16}, {"min", 0}, {"max", 40}, {"tolerance", 0.5},
+        {"max_evaluations", 10}}},
+      {"fit", {{"model", "tracking_plus_misalignment"}, {"cv_folds", 0}}},
+      {"verification", {{"points", 3}}}};
+  return s;
+}
+
 nlohmann::json SmallFeasibilityStudy(bool with_search) {
   nlohmann::json doc{
       {"schema_version", 1},

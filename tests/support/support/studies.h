@@ -24,6 +24,20 @@ nlohmann::json NominalSimulationStudy(const std::string& name = "test-nominal");
 /// 16-evaluation DIRECT_L worst case over the same set. Some cases capture, others do not.
 nlohmann::json SmallFeasibilityStudy(bool with_search);
 
+/// A montecarlo study of `cases` short runs (`duration_s`, output every 10 s) over spin 0–25 deg/s
+/// and misalignment 0–4 mm with a 1 N·m·s wheel: some saturate, others converge.
+nlohmann::json SmallCampaignStudy(const std::string& name, long cases, double duration_s = 200);
+
+/// A study of a search kind (worstcase, sizing, design, boundary: the caller adds its section)
+/// over spin 2–20 deg/s in any direction and misalignment 0–4 mm, 150 s runs; every parallel
+/// phase in a few evaluations: 9 screening points, DIRECT_L 8, 3 BOBYQA polishes × 5, the random
+/// comparison.
+nlohmann::json SmallSearchStudy(const std::string& kind, const std::string& name);
+
+/// A boundary over misalignment 0–4 mm (4 points) of the spin where the worst direction
+/// saturates the wheel, a physical-model fit and 3 verification points.
+nlohmann::json SmallBoundaryStudy(const std::string& name);
+
 /// The document read as a study built in memory (schema and semantic checks included).
 study::Study LoadTestStudy(const nlohmann::json& document);
 

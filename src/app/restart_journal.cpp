@@ -1,0 +1,87 @@
+#include "app/restart_journal.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace tumbledock::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string Header(const std::string& study_text) {
+  return json{{"restart_journal", 1}, {"study", json::parse(study_text)}}.dump();
+}
+
+std::string SystemError(const std::string& what, const std::string& path) {
+  return what + " " + path + ": " + std::strerror(errno);
+}
+
+}  // namespace
+
+bool HasRestartJournal(const std::string& directory) {
+  return fs::exists(fs::path(directory) / kRestartFile);
+}
+
+RestartJournal::RestartJournal(const std::string& directory, const std::string& study_text,
+                               bool resume)
+    : path_((fs::path(directory) / kRestartFile).string()),
+      cache_([this](const std::string& line) { Append(line); }) {
+  std::string text = Header(study_text) + "\n";
+  if (resume) {
+    std::ifstream in(path_);
+    if (!in) {
+      throw ConfigError(directory, "",
+                        "nothing to resume: " + path_ + " does not exist (run without --resume "
+                        "to start in this folder)");
+    }
+    std::string line;
+    if (!std::getline(in, line) || json::parse(line, nullptr, false) != json::parse(text)) {
+      throw ConfigError(path_, "",
+                        "the study has changed since this run was started (its resolved form "
+                        "differs from the one this journal was written for), so its answers "
+                        "cannot be reused; run without --resume, or into a fresh --out folder");
+    }
+    // Every answer that reads back; a line that does not (the tail a kill tore) is dropped and
+    // its point simulated again.
+    while (std::getline(in, line)) {
+      if (cache_.Load(line)) {
+        text += line + "\n";
+        ++loaded_;
+      } else {
+        ++dropped_;
+      }
+    }
+  }
+  WriteFileAtomically(path_, text);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
+  if (fd_ < 0) throw std::runtime_error(SystemError("cannot open", path_));
+}
+
+RestartJournal::~RestartJournal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void RestartJournal::Append(const std::string& line) {
+  // One write() per answer: whole in the file, or (killed mid-write) a torn tail resume drops.
+  const std::string text = line + "\n";
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
+    if (n < 0) throw std::runtime_error(SystemError("cannot append to", path_));
+    written += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace tumbledock::app
