@@ -346,8 +346,11 @@ FolderComparison CompareFolders(const fs::path& committed, const fs::path& regen
     const std::vector<Mismatch> m = CompareFiles(committed / file, regenerated / file, file);
     result.mismatches.insert(result.mismatches.end(), m.begin(), m.end());
   }
-  for (const std::string& file : b)
+  for (const std::string& file : b) {
+    // restart.jsonl is a resume cache in completion order, not a result: never committed.
+    if (fs::path(file).filename() == "restart.jsonl") continue;
     if (!a.count(file)) result.mismatches.push_back({file, kAbsent, "(present)", "file not in the committed folder"});
+  }
   return result;
 }
 
