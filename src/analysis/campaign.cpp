@@ -4,12 +4,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "analysis/diagnosis_json.h"
@@ -18,6 +18,7 @@
 #include "core/atomic_file.h"
 #include "core/constants.h"
 #include "core/error.h"
+#include "core/safe_file.h"
 
 namespace tumbledock::analysis {
 namespace {
@@ -86,12 +87,13 @@ class Progress {
 };
 
 /// Reads the journal's complete records; truncates a torn tail so appends start on a new line.
+/// The journal is opened without following a symbolic link (core/safe_file.h): resume continues
+/// it in place, so a link there would have its target truncated and appended to.
 std::vector<CaseRecord> RecoverJournal(const std::string& path) {
   std::vector<CaseRecord> records;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return records;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
+  const std::optional<std::string> journal = ReadRegularFile(path);
+  if (!journal) return records;
+  const std::string& text = *journal;
   std::size_t good_end = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -104,16 +106,38 @@ std::vector<CaseRecord> RecoverJournal(const std::string& path) {
     good_end = pos;
   }
   if (good_end < text.size()) {
-    fs::resize_file(path, good_end);
+    TruncateRegularFile(path, static_cast<off_t>(good_end));
   }
   return records;
+}
+
+/// A journal written by another study (another seed, other distributions) would pass for this
+/// one's if only the stored study copy were compared (a second run into the same folder replaces
+/// that copy): each record's parameters must be the ones this study draws for its index.
+void CheckRecordsAreThisStudys(const std::vector<CaseRecord>& records, const CaseSampler& sampler,
+                               const std::string& journal_path) {
+  for (const CaseRecord& r : records) {
+    CaseParameters expected;
+    expected.index = r.index;
+    try {
+      expected = sampler.Case(r.index);
+    } catch (const std::exception&) {
+      // A case whose drawing throws was recorded with no parameters (MakeErrorRecord).
+    }
+    const json stored = json::parse(r.line, nullptr, /*allow_exceptions=*/false);
+    if (stored.is_object() && stored["parameters"] == ParametersJson(expected)) continue;
+    throw ConfigError(journal_path, "",
+                      "case " + std::to_string(r.index) + " in the journal has other parameters "
+                      "than this study draws for it, so the journal was written by another study "
+                      "or seed and its cases cannot be mixed; run without --resume, or into a "
+                      "fresh --out folder");
+  }
 }
 
 class Journal {
  public:
   explicit Journal(const std::string& path) : path_(path) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error("cannot open " + path + " for appending");
+    fd_ = OpenNoFollow(path, O_WRONLY | O_APPEND | O_CREAT);
   }
   ~Journal() {
     if (fd_ >= 0) ::close(fd_);
@@ -126,10 +150,13 @@ class Journal {
     std::size_t written = 0;
     while (written < text.size()) {
       const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-      if (n < 0) throw std::runtime_error("write to " + path_ + " failed");
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error(FileError("cannot write", path_, errno));
+      }
       written += static_cast<std::size_t>(n);
     }
-    if (::fdatasync(fd_) != 0) throw std::runtime_error("fdatasync of " + path_ + " failed");
+    if (::fdatasync(fd_) != 0) throw std::runtime_error(FileError("cannot sync", path_, errno));
   }
 
  private:
@@ -217,13 +244,13 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   CampaignRun run;
   std::vector<CaseRecord> records;
   if (options.resume) {
-    if (!fs::exists(study_path)) {
+    const std::optional<std::string> stored_text = ReadRegularFile(study_path);
+    if (!stored_text) {
       throw ConfigError(options.directory, "",
                         "nothing to resume: " + study_path + " does not exist (run without "
                         "--resume to start the campaign in this folder)");
     }
-    std::ifstream in(study_path);
-    const json stored = json::parse(in, nullptr, false);
+    const json stored = json::parse(*stored_text, nullptr, false);
     const json current = json::parse(options.study_text, nullptr, false);
     if (stored.is_discarded() || stored != current) {
       throw ConfigError(study_path, "",
@@ -235,6 +262,7 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
       if (r.index < 0 || r.index >= total) continue;
       records.push_back(std::move(r));
     }
+    CheckRecordsAreThisStudys(records, sampler, journal_path);
   } else {
     WriteFileAtomically(study_path, options.study_text + "\n");
     WriteFileAtomically(journal_path, "");

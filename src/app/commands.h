@@ -20,6 +20,7 @@ struct RunOptions {
   int threads = 0;      ///< 0 → all cores
   bool quiet = false;
   bool resume = false;  ///< campaigns: run only the cases missing from DIR/cases.jsonl
+  bool force = false;   ///< write into a non-empty folder that is not a tumbledock output
   long stop_after = -1; ///< campaigns, testing aid: stop after this many new cases (−1: all)
 };
 
@@ -28,10 +29,11 @@ struct RerunOptions {
   long case_index = -1;
   std::string out_dir;       ///< "" → DIR/case-<I>
   bool quiet = false;
+  bool force = false;        ///< write into a non-empty folder that is not a tumbledock output
 };
 
 /// Runs a study and writes its outputs (report.json, trajectory.csv or cases.jsonl, figures)
-/// into the folder. A campaign that stops before its last case (--stop-after) returns 1.
+/// into the folder, claimed first (app/output_folder.h: exit 2 for a folder it cannot use). A campaign that stops before its last case (--stop-after) returns 1.
 int Run(const RunOptions& options);
 
 /// Runs an already loaded study (read from `study_path`) into `dir`, then writes report.html:

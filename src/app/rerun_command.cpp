@@ -5,6 +5,7 @@
 
 #include "analysis/campaign.h"
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/progress_printer.h"
 #include "app/run_job.h"
 #include "core/error.h"
@@ -56,7 +57,8 @@ int Rerun(const RerunOptions& options) {
                               ? (fs::path(options.campaign_dir) /
                                  ("case-" + std::to_string(options.case_index))).string()
                               : options.out_dir;
-  fs::create_directories(dir);
+  // Claimed like a run's folder (app/output_folder.h): checked, locked, marked.
+  const OutputFolder folder(dir, /*resume=*/false, options.force);
   provenance.study_file = study_path;
   provenance.seed = campaign.seed;
   provenance.threads = 1;

@@ -1,5 +1,7 @@
 #include <stdlib.h>
 
+#include <cerrno>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -7,9 +9,11 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/output_folder.h"
 #include "app/progress_printer.h"
 #include "app/run_job.h"
 #include "core/error.h"
+#include "core/safe_file.h"
 #include "engine/ranks.h"
 #include "report/html_report.h"
 #include "study/study.h"
@@ -43,8 +47,9 @@ class WorkerFolder {
   WorkerFolder(const std::string& dir, bool copy) {
     std::string pattern = (fs::temp_directory_path() / "tumbledock-rank-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error("cannot create a temporary folder for rank " +
-                               std::to_string(engine::WorldRanks().rank));
+      throw std::runtime_error(FileError("cannot create a temporary folder for rank " +
+                                             std::to_string(engine::WorldRanks().rank) + ":",
+                                         pattern, errno));
     }
     path_ = pattern;
     if (copy && fs::exists(dir)) {
@@ -91,6 +96,23 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
   if (given.resume && !kind.resumable) {
     throw ConfigError(path, "/kind", "--resume applies to montecarlo and sweep studies only");
   }
+  // Rank 0 alone writes the folder, so it alone claims it (app/output_folder.h: checked, locked
+  // for the run, marked, the previous report removed) before anything runs; the other ranks learn
+  // whether it could and stop with it rather than wait for it in a batch.
+  std::optional<OutputFolder> folder;
+  std::exception_ptr refusal;
+  if (engine::WorldRanks().Coordinator()) {
+    try {
+      folder.emplace(given_dir, given.resume, given.force);
+    } catch (...) {
+      refusal = std::current_exception();
+    }
+  }
+  if (!engine::CoordinatorSays(refusal == nullptr)) {
+    if (refusal) std::rethrow_exception(refusal);
+    // Rank 0 says why; an input error is printed there only (cli/main.cpp).
+    throw ConfigError(given_dir, "", "rank 0 could not claim the output folder");
+  }
   // Rank 0 alone writes the folder and talks to the user; the others work in a private copy.
   RunOptions options = given;
   std::optional<WorkerFolder> worker;
@@ -102,7 +124,6 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
   // Every copy is taken before rank 0 writes anything: a journal that grew while a rank copied it
   // would give that rank other cases to run than rank 0's.
   engine::SynchroniseRanks();
-  fs::create_directories(dir);
   RunContext context;
   context.directory = dir;
   context.label = s.name;

@@ -183,6 +183,7 @@ search::CheckedWorstCase Run(const study::WorstCaseJob& job, const RunContext& c
     EvaluationJournal journal(c.directory, c.progress);
     out.found = search::FindWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
                                       job.seed, c.threads, journal.Observer());
+    journal.ThrowIfFailed();
   }
   engine::Note(c.progress, "independent check of the worst case ...");
   out.check = search::CheckWorstCase(job.simulation, job.search.uncertain, SearchSettings(job),
@@ -192,14 +193,20 @@ search::CheckedWorstCase Run(const study::WorstCaseJob& job, const RunContext& c
 
 search::DesignResult Run(const study::DesignJob& job, const RunContext& c) {
   EvaluationJournal journal(c.directory, c.progress);
-  return search::OptimiseDesign(job.simulation, job.search.uncertain, job.search.design,
-                                SearchSettings(job), job.seed, c.threads, journal.Observer());
+  search::DesignResult result =
+      search::OptimiseDesign(job.simulation, job.search.uncertain, job.search.design,
+                             SearchSettings(job), job.seed, c.threads, journal.Observer());
+  journal.ThrowIfFailed();
+  return result;
 }
 
 search::SizingResult Run(const study::SizingJob& job, const RunContext& c) {
   EvaluationJournal journal(c.directory, c.progress);
-  return search::SizeWheel(job.simulation, job.search.uncertain, job.search.sizing,
-                           SearchSettings(job), job.seed, c.threads, journal.Observer());
+  search::SizingResult result =
+      search::SizeWheel(job.simulation, job.search.uncertain, job.search.sizing,
+                        SearchSettings(job), job.seed, c.threads, journal.Observer());
+  journal.ThrowIfFailed();
+  return result;
 }
 
 boundary::BoundaryRun Run(const boundary::BoundaryJob& job, const RunContext& c) {

@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--resume", run.resume,
                     "Campaigns: run only the cases missing from OUT/cases.jsonl (refused when "
                     "the study changed)");
+  run_cmd->add_flag("--force", run.force,
+                    "Write into OUT even when it is not empty and not a tumbledock output folder "
+                    "(nothing in it is deleted; files with tumbledock's names are replaced)");
   run_cmd->add_option("--stop-after", run.stop_after,
                       "Campaigns, for tests: stop after this many new cases")
       ->check(CLI::NonNegativeNumber);
@@ -39,6 +42,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   rerun_cmd->add_option("--out", rerun.out_dir, "Output folder (default: DIR/case-I)");
   rerun_cmd->add_flag("--quiet", rerun.quiet, "No progress output");
+  rerun_cmd->add_flag("--force", rerun.force,
+                      "Write into OUT even when it is not empty and not a tumbledock output folder");
 
   std::string validate_path;
   bool print_resolved = false;

@@ -66,6 +66,17 @@ void SynchroniseRanks() {
 #endif
 }
 
+bool CoordinatorSays(bool value) {
+#ifdef TUMBLEDOCK_HAVE_MPI
+  if (started && MutableRanks().Distributed()) {
+    int flag = value ? 1 : 0;
+    MPI_Bcast(&flag, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    return flag != 0;
+  }
+#endif
+  return value;
+}
+
 void AbortRun(int code) {
 #ifdef TUMBLEDOCK_HAVE_MPI
   if (started && MutableRanks().Distributed()) MPI_Abort(MPI_COMM_WORLD, code);

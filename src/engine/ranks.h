@@ -39,6 +39,11 @@ class RankSession {
 /// it at the same point of the control flow.
 void SynchroniseRanks();
 
+/// Rank 0's `value` on every rank (MPI_Bcast); `value` itself without MPI. Every rank must call it
+/// at the same point of the control flow. For a decision only rank 0 can take (whether it could
+/// claim the output folder), so the others stop with it instead of waiting for it in a batch.
+bool CoordinatorSays(bool value);
+
 /// Ends every rank of the run at once (MPI_Abort) with `code`; a plain exit without MPI. For an
 /// error one rank found that the others would wait for forever.
 [[noreturn]] void AbortRun(int code);

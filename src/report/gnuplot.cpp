@@ -1,13 +1,17 @@
 #include "report/gnuplot.h"
 
+#include <stdlib.h>
 #include <sys/wait.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/safe_file.h"
 
 namespace tumbledock::report {
 namespace {
@@ -76,16 +80,72 @@ std::string GnuplotPreamble(std::string_view what, int height_px) {
          std::to_string(height_px) + " enhanced font 'DejaVu Sans,11'\nset grid\n";
 }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh folder DIR/.gnuplot-XXXXXX (mkdtemp: an unpredictable name, mode 0700) that gnuplot
+/// runs in, removed with what is left in it when the run is over.
+class StagingFolder {
+ public:
+  explicit StagingFolder(const std::string& directory) {
+    std::string pattern = (fs::path(directory) / ".gnuplot-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error(FileError("cannot create a folder for gnuplot:", pattern, errno));
+    }
+    path_ = pattern;
+  }
+  ~StagingFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);  // never follows a link inside it
+  }
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// Renames every regular file gnuplot made in `staging` (its figures) into `directory`, except
+/// its log. rename() replaces an entry of that name without following it.
+void MoveFiguresInto(const std::string& staging, const std::string& directory) {
+  for (const fs::directory_entry& e : fs::directory_iterator(staging)) {
+    const std::string name = e.path().filename().string();
+    if (name == "gnuplot.log" || !e.is_regular_file() || e.is_symlink()) continue;
+    const std::string target = (fs::path(directory) / name).string();
+    if (std::rename(e.path().c_str(), target.c_str()) != 0) {
+      throw std::runtime_error(FileError("cannot rename " + e.path().string() + " to", target, errno));
+    }
+  }
+}
+
+}  // namespace
+
 std::string RunGnuplot(const std::string& directory, const std::string& script_name) {
-  const std::string command = "cd " + Quote(directory) + " && gnuplot " + Quote(script_name) +
-                              " > gnuplot.log 2>&1";
+  // gnuplot opens each `set output` file by name, following a symbolic link planted there (and
+  // the shell's `>` does the same for its log). So it runs in a fresh folder of its own and its
+  // files are renamed into place afterwards. The scripts name their data relative to the output
+  // folder, which is the staging folder's parent: gnuplot's loadpath, searched for data files
+  // not found in the current folder (gnuplot 5.4 `help loadpath`), is set to '..' (a constant;
+  // no user text reaches the command line).
+  const StagingFolder staging(directory);
+  const std::string command = "cd " + Quote(staging.path()) + " && gnuplot -e \"set loadpath '..'\" " +
+                              Quote("../" + script_name) + " > gnuplot.log 2>&1";
   const int status = std::system(command.c_str());
+  MoveFiguresInto(staging.path(), directory);
+  const std::string log = (fs::path(directory) / "gnuplot.log").string();
   if (status == 0) {
-    std::filesystem::remove(std::filesystem::path(directory) / "gnuplot.log");
+    RemoveIfPresent(log);  // a failed earlier run's
     return "";
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
     return "gnuplot not found (install Debian's gnuplot-nox); figures were not drawn";
+  }
+  const std::string staged_log = (fs::path(staging.path()) / "gnuplot.log").string();
+  if (std::rename(staged_log.c_str(), log.c_str()) != 0) {
+    return "gnuplot failed on " + script_name + " (and its log could not be kept: " +
+           FileError("cannot rename", staged_log, errno) + ")";
   }
   return "gnuplot failed on " + script_name + " (see gnuplot.log in the output folder)";
 }

@@ -25,7 +25,10 @@ std::string GnuplotPreamble(std::string_view what, int height_px = 600);
 /// "set title <GnuplotLiteral(text)> noenhanced\n": a figure title drawn as plain text.
 std::string GnuplotTitle(std::string_view text);
 
-/// Runs `gnuplot script` in `directory`; returns "" on success, else what went wrong.
+/// Runs `gnuplot script` (a file in `directory`, its data files beside it) in a fresh private
+/// folder inside `directory`, then renames the files it drew into `directory`, so a symbolic link
+/// planted at a figure's name is replaced, never written through. Returns "" on success, else what
+/// went wrong (its log kept as DIR/gnuplot.log).
 std::string RunGnuplot(const std::string& directory, const std::string& script_name);
 
 /// Figures of one docking run from DIR/trajectory.csv (paper Figs. 2–8): relative trajectory,

@@ -1,11 +1,11 @@
 // report.html: the figures — each PNG named in a result's files read from the run folder and
 // embedded as a base64 data URI, with the caption of its file stem.
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include "core/safe_file.h"
 #include "report/html_report.h"
 #include "report/html_report_internal.h"
 
@@ -92,18 +92,24 @@ std::string Figures(const json& files, const std::string& directory, const std::
     if (!it.value().is_string()) continue;
     const std::string name = it.value().get<std::string>();
     if (fs::path(name).extension() != ".png") continue;
-    const fs::path path = fs::path(directory) / sub / name;
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
     const std::string stem = fs::path(name).stem().string();
     const std::string shown = (fs::path(sub) / name).string();
-    if (!in || !IsPng(bytes.str())) {
-      html += "<p class=\"missing\">figure " + HtmlEscape(shown) + " is missing or not a PNG</p>\n";
+    // report.json names its figures; `report DIR` may be run on a report.json from elsewhere, so
+    // only a file inside DIR is read (core/safe_file.h): no absolute path, no "..", no link.
+    std::string why;
+    const std::optional<std::string> bytes = ReadFileInside(directory, shown, &why);
+    if (!bytes) {
+      html += "<p class=\"missing\">figure " + HtmlEscape(shown) +
+              (why == kMissing ? std::string(" is missing") : " was left out: " + HtmlEscape(why)) +
+              "</p>\n";
+      continue;
+    }
+    if (!IsPng(*bytes)) {
+      html += "<p class=\"missing\">figure " + HtmlEscape(shown) + " is not a PNG</p>\n";
       continue;
     }
     html += "<figure><img alt=\"" + HtmlEscape(title + ": " + stem) +
-            "\" src=\"data:image/png;base64," + Base64(bytes.str()) + "\"><figcaption>" +
+            "\" src=\"data:image/png;base64," + Base64(*bytes) + "\"><figcaption>" +
             HtmlEscape(shown + " — " + Caption(stem)) + "</figcaption></figure>\n";
   }
   return html;

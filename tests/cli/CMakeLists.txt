@@ -19,3 +19,7 @@ if(TUMBLEDOCK_MPI AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(cli_mpi_test PRIVATE TUMBLEDOCK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(cli_mpi_test tumbledock)
 endif()
+# Outputs stay where they are told (issue 17): links inside the folder, the lock, foreign and
+# read-only folders, leftovers, failed writes, report.html's figures.
+tumbledock_add_test(cli_output_folder_test SOURCES output_folder_test.cpp DEPS nlohmann_json::nlohmann_json)
+add_dependencies(cli_output_folder_test tumbledock)
