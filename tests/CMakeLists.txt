@@ -1,6 +1,7 @@
 # One folder per src/ layer; each adds its own test executables with tumbledock_add_test.
 # support/ first: the shared test-support library (tumbledock::test_support) they link.
 add_subdirectory(support)
+add_subdirectory(core)
 add_subdirectory(math)
 add_subdirectory(riccati)
 add_subdirectory(dynamics)

@@ -208,6 +208,25 @@ TEST(Mpi, AnInvalidStudyIsRefusedOnceWithTheExitCodeOfOneProcess) {
   EXPECT_NE(mpi.output.find("/campaign/cases"), std::string::npos) << mpi.output;
 }
 
+// Only rank 0 claims the output folder (app/output_folder.h); when it cannot, the other ranks
+// learn it and stop too (instead of waiting for rank 0 in a batch), and it is said once.
+TEST(Mpi, AFolderRankZeroRefusesStopsEveryRankAndIsSaidOnce) {
+  const std::string dir = FreshDir("mpi-foreign-folder");
+  const std::string file = WriteStudy(Campaign(10), dir);
+  const std::string out = dir + "/out";
+  fs::create_directories(out);
+  std::ofstream(out + "/notes.txt") << "not tumbledock's\n";
+  const ToolResult mpi = RunCommand(Mpirun(3, dir + "/tmp") + " run '" + file +
+                                    "' --quiet --out '" + out + "'");
+  EXPECT_EQ(mpi.exit_code, 2) << mpi.output;
+  const std::string said = "is not a tumbledock output folder";
+  const std::string::size_type first = mpi.output.find(said);
+  ASSERT_NE(first, std::string::npos) << mpi.output;
+  EXPECT_EQ(mpi.output.find(said, first + 1), std::string::npos) << mpi.output;
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+  EXPECT_TRUE(fs::is_empty(dir + "/tmp"));
+}
+
 /// The pid of rank `rank` of a running `mpirun … --out <out>` (its environment names the rank).
 long RankPid(const std::string& out, int rank) {
   for (const auto& e : fs::directory_iterator("/proc")) {
