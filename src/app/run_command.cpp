@@ -53,7 +53,11 @@ class WorkerFolder {
     }
     path_ = pattern;
     if (copy && fs::exists(dir)) {
-      fs::copy(dir, path_, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      // Links are copied as links, so a rank's copy refuses what rank 0 refuses in DIR (a link
+      // inside an output folder is never followed) instead of running on without it.
+      fs::copy(dir, path_,
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing |
+                   fs::copy_options::copy_symlinks);
     }
   }
   ~WorkerFolder() {

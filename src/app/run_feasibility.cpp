@@ -168,6 +168,9 @@ void RunPart(const study::FeasibilityPart& part, const RunContext& context, Comp
   }
   const study::Study sub = study::LoadStudyFromJson(doc, s.file);
   const std::string dir = (fs::path(context.directory) / part.name).string();
+  // A part's folder is written afresh, so a link planted at its name is replaced by a real folder
+  // (core/safe_file.h: nothing inside an output folder is followed); the link's target is left.
+  if (fs::is_symlink(fs::symlink_status(dir))) fs::remove(dir);
   fs::create_directories(dir);
   fs::remove(fs::path(dir) / "report.json");  // a stale one must not pass for this run's
 

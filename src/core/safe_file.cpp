@@ -191,7 +191,8 @@ std::optional<std::string> ReadFileInside(const std::string& root, const std::st
   // The root may be a link the user chose; below it nothing is followed.
   auto dir = std::make_unique<Descriptor>(::open(root.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (dir->get() < 0) {
-    *why = std::string("the run folder cannot be opened: ") + std::strerror(errno);
+    *why = errno == ENOENT ? std::string(kMissing)
+                           : std::string("the run folder cannot be opened: ") + std::strerror(errno);
     return std::nullopt;
   }
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
