@@ -4,15 +4,16 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <optional>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/safe_file.h"
 
 namespace tumbledock::app {
 namespace {
@@ -22,10 +23,6 @@ using nlohmann::json;
 
 std::string Header(const std::string& study_text) {
   return json{{"restart_journal", 1}, {"study", json::parse(study_text)}}.dump();
-}
-
-std::string SystemError(const std::string& what, const std::string& path) {
-  return what + " " + path + ": " + std::strerror(errno);
 }
 
 }  // namespace
@@ -40,12 +37,14 @@ RestartJournal::RestartJournal(const std::string& directory, const std::string& 
       cache_([this](const std::string& line) { Append(line); }) {
   std::string text = Header(study_text) + "\n";
   if (resume) {
-    std::ifstream in(path_);
-    if (!in) {
+    // Read without following a link planted at the journal's name (core/safe_file.h).
+    const std::optional<std::string> stored = ReadRegularFile(path_);
+    if (!stored) {
       throw ConfigError(directory, "",
                         "nothing to resume: " + path_ + " does not exist (run without --resume "
                         "to start in this folder)");
     }
+    std::istringstream in(*stored);
     std::string line;
     if (!std::getline(in, line) || json::parse(line, nullptr, false) != json::parse(text)) {
       throw ConfigError(path_, "",
@@ -65,8 +64,7 @@ RestartJournal::RestartJournal(const std::string& directory, const std::string& 
     }
   }
   WriteFileAtomically(path_, text);
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
-  if (fd_ < 0) throw std::runtime_error(SystemError("cannot open", path_));
+  fd_ = OpenNoFollow(path_, O_WRONLY | O_APPEND);
 }
 
 RestartJournal::~RestartJournal() {
@@ -79,7 +77,7 @@ void RestartJournal::Append(const std::string& line) {
   std::size_t written = 0;
   while (written < text.size()) {
     const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-    if (n < 0) throw std::runtime_error(SystemError("cannot append to", path_));
+    if (n < 0) throw std::runtime_error(FileError("cannot append to", path_, errno));
     written += static_cast<std::size_t>(n);
   }
 }

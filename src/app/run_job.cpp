@@ -209,6 +209,7 @@ search::CheckedWorstCase Run(const study::WorstCaseJob& job, const RunContext& c
     EvaluationJournal journal(c.directory, c.progress);
     out.found = search::FindWorstCase(job.simulation, job.search.uncertain, settings, job.seed,
                                       c.threads, journal.Observer());
+    journal.ThrowIfFailed();
   }
   engine::Note(c.progress, "independent check of the worst case ...");
   out.check = search::CheckWorstCase(job.simulation, job.search.uncertain, settings, out.found,
@@ -224,6 +225,7 @@ search::DesignResult Run(const study::DesignJob& job, const RunContext& c) {
   search::DesignResult r = search::OptimiseDesign(job.simulation, job.search.uncertain,
                                                   job.search.design, SearchSettings(job, &restart),
                                                   job.seed, c.threads, journal.Observer());
+  journal.ThrowIfFailed();
   NoteReplayed(c, restart);
   return r;
 }
@@ -235,6 +237,7 @@ search::SizingResult Run(const study::SizingJob& job, const RunContext& c) {
   search::SizingResult r = search::SizeWheel(job.simulation, job.search.uncertain, job.search.sizing,
                                              SearchSettings(job, &restart), job.seed, c.threads,
                                              journal.Observer());
+  journal.ThrowIfFailed();
   NoteReplayed(c, restart);
   return r;
 }
