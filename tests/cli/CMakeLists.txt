@@ -12,6 +12,9 @@ add_dependencies(cli_hostile_text_test tumbledock)
 tumbledock_add_test(cli_probabilistic_study_test SOURCES probabilistic_study_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_probabilistic_study_test tumbledock)
+# A run whose state becomes non-finite: recorded, with a report that passes its schema.
+tumbledock_add_test(cli_non_finite_run_test SOURCES non_finite_run_test.cpp DEPS nlohmann_json::nlohmann_json)
+add_dependencies(cli_non_finite_run_test tumbledock)
 # Every kind killed and resumed (restart.jsonl).
 tumbledock_add_test(cli_resume_test SOURCES resume_test.cpp
   DEPS nlohmann_json::nlohmann_json tumbledock::test_support)
