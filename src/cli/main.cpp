@@ -1,5 +1,8 @@
 // tumbledock: design-space exploration for capturing a tumbling, noncooperative debris object.
 #include <CLI/CLI.hpp>
+#include <signal.h>
+#include <unistd.h>
+
 #include <iostream>
 #include <string>
 
@@ -7,8 +10,33 @@
 #include "core/error.h"
 #include "engine/ranks.h"
 
+namespace {
+
+/// SIGINT / SIGTERM: every journal is written a whole line per write() as each case or
+/// evaluation finishes, so stopping at once loses nothing finished; say how to continue (only
+/// async-signal-safe calls here) and exit 128 + the signal, as the shell reports it.
+extern "C" void StopOnSignal(int signal_number) {
+  static const char kMessage[] =
+      "\ntumbledock: stopped by a signal; every case or evaluation that finished is in the "
+      "output folder's journal: run the same command with --resume to continue\n";
+  const ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  (void)ignored;
+  ::_exit(128 + signal_number);
+}
+
+void StopCleanlyOnSignals() {
+  struct sigaction action {};
+  action.sa_handler = StopOnSignal;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace tumbledock;
+  StopCleanlyOnSignals();
   // Under mpirun/srun: every rank runs the same command (engine/ranks.h).
   const engine::RankSession ranks(&argc, &argv);
   CLI::App app{"tumbledock: SDRE docking to a tumbling debris object, worst cases, saturation "

@@ -42,23 +42,30 @@ long ToolPid(const std::string& out) {
   return -1;
 }
 
-/// Runs `tumbledock run study --out out` and kills it (SIGKILL, as a node failure or the OOM
-/// killer would) once out/`journal` has `lines` lines. Whether it was killed before it finished.
-bool RunAndKill(const std::string& study, const std::string& out, const std::string& journal,
-                long lines) {
-  std::atomic<bool> killed{false}, ended{false};
-  std::thread killer([&] {
-    while (!ended.load() && !killed.load()) {
+/// Runs `tumbledock run study --out out` and sends it `signal` (SIGKILL: as a node failure or the
+/// OOM killer would) once out/`journal` has `lines` lines. The run, and whether the signal went
+/// before it finished.
+struct Stopped {
+  ToolResult run;
+  bool signalled = false;
+};
+Stopped RunAndStop(const std::string& study, const std::string& out, const std::string& journal,
+                   long lines, int signal = SIGKILL) {
+  std::atomic<bool> signalled{false}, ended{false};
+  std::thread stopper([&] {
+    while (!ended.load() && !signalled.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       if (Lines(out + "/" + journal) < lines) continue;
       const long pid = ToolPid(out);
-      if (pid > 0 && ::kill(static_cast<pid_t>(pid), SIGKILL) == 0) killed.store(true);
+      if (pid > 0 && ::kill(static_cast<pid_t>(pid), signal) == 0) signalled.store(true);
     }
   });
-  const ToolResult r = RunTool("run '" + study + "' --quiet --threads 2 --out '" + out + "'");
+  Stopped s;
+  s.run = RunTool("run '" + study + "' --quiet --threads 2 --out '" + out + "'");
   ended.store(true);
-  killer.join();
-  return killed.load() && r.exit_code != 0;
+  stopper.join();
+  s.signalled = signalled.load() && s.run.exit_code != 0;
+  return s;
 }
 
 std::string WriteStudy(const json& study, const std::string& dir) {
@@ -82,7 +89,7 @@ void ExpectKilledRunResumesToTheSameResult(const json& study, const std::string&
   const ToolResult plain = RunTool("run '" + file + "' --quiet --threads 2 --out '" + dir + "/plain'");
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   const std::string out = dir + "/killed";
-  ASSERT_TRUE(RunAndKill(file, out, journal, lines)) << "the run ended before it could be killed";
+  ASSERT_TRUE(RunAndStop(file, out, journal, lines).signalled) << "the run ended before it could be killed";
   EXPECT_FALSE(fs::exists(out + "/report.json")) << "a killed run must not leave a report";
   const ToolResult resumed = RunTool("run '" + file + "' --threads 2 --resume --out '" + out + "'");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
@@ -130,6 +137,26 @@ TEST(Resume, AKilledFeasibilityStudyResumesToTheSameVerdict) {
   s["sensitivity"] = {{"base_samples", 8}, {"bootstrap", 10}};
   ExpectKilledRunResumesToTheSameResult(s, "worstcase/restart.jsonl", 6,
                                         {"evidence.jsonl", "montecarlo/cases.jsonl"});
+}
+
+// SIGINT (Ctrl-C) and SIGTERM (a scheduler's wall time) stop at once, say how to continue, and
+// lose nothing that finished.
+TEST(Resume, AnInterruptedRunSaysHowToContinueAndResumes) {
+  const json study = test_support::SmallSearchStudy("worstcase", "resume-interrupted");
+  const std::string dir = FreshDir("resume-interrupted");
+  const std::string file = WriteStudy(study, dir);
+  ASSERT_EQ(RunTool("run '" + file + "' --quiet --out '" + dir + "/plain'").exit_code, 0);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const std::string out = dir + "/stopped-" + std::to_string(signal);
+    const Stopped s = RunAndStop(file, out, "restart.jsonl", 15, signal);
+    ASSERT_TRUE(s.signalled) << "the run ended before the signal";
+    EXPECT_EQ(s.run.exit_code, 128 + signal) << s.run.output;
+    EXPECT_NE(s.run.output.find("with --resume to continue"), std::string::npos) << s.run.output;
+    const ToolResult resumed = RunTool("run '" + file + "' --resume --out '" + out + "'");
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    EXPECT_GE(Replayed(resumed.output), 14) << resumed.output;
+    EXPECT_EQ(ResultWithoutTimes(out), ResultWithoutTimes(dir + "/plain"));
+  }
 }
 
 TEST(Resume, ATornLastAnswerIsDroppedAndSimulatedAgain) {
