@@ -10,29 +10,36 @@ namespace tumbledock::scenario {
 
 const std::vector<CaseParameterInfo>& CaseParameterCatalogue() {
   constexpr ParameterRange kAny{};
-  constexpr ParameterRange kNonNegative{0.0, std::nullopt};
-  constexpr ParameterRange kPositive{std::nullopt, 0.0};
+  // Upper limits: orders of magnitude past any mission (the fastest tumbling debris observed
+  // spins at tens of deg/s; a 10 Hz controller cannot follow more than a few hundred), only to
+  // keep sampled and searched ranges finite for the integrator and NLopt.
+  constexpr ParameterRange kSpin{0.0, std::nullopt, 3600.0};         // 10 rev/s [deg/s]
+  constexpr ParameterRange kMisalignment{0.0, std::nullopt, 1.0e4};  // 10 m [mm]
+  constexpr ParameterRange kScale{std::nullopt, 0.0, 1.0e3};         // [-]
+  constexpr ParameterRange kWeight{std::nullopt, 0.0, 1.0e12};       // [-]
+  constexpr ParameterRange kMomentum{std::nullopt, 0.0, 1.0e6};      // [N·m·s]
+  constexpr ParameterRange kDistance{std::nullopt, 0.0, 1.0e9};      // [m]
   // k ≥ 0.5: below it I_D = diag(k·Izz, k·Izz, Izz) violates the triangle inequality.
-  constexpr ParameterRange kRigidBodyRatio{0.5, std::nullopt};
+  constexpr ParameterRange kRigidBodyRatio{0.5, std::nullopt, 1.0e3};
   static const std::vector<CaseParameterInfo> catalogue = {
-      {"debris_spin_deg_s", ParameterShape::kScalar, kNonNegative, false, "|w_DI_D| [deg/s]"},
+      {"debris_spin_deg_s", ParameterShape::kScalar, kSpin, false, "|w_DI_D| [deg/s]"},
       {"debris_spin_direction", ParameterShape::kDirection, kAny, false, "direction of w_DI_D in D"},
       {"inertia_ratio", ParameterShape::kScalar, kRigidBodyRatio, true,
        "k: I_D = diag(k·Izz, k·Izz, Izz) [-]"},
-      {"misalignment_mm", ParameterShape::kScalar, kNonNegative, true, "|d_C| [mm]"},
+      {"misalignment_mm", ParameterShape::kScalar, kMisalignment, true, "|d_C| [mm]"},
       {"misalignment_direction", ParameterShape::kDirection, kAny, false, "direction of d_C in C"},
-      {"attitude_bandwidth_scale", ParameterShape::kScalar, kPositive, true,
+      {"attitude_bandwidth_scale", ParameterShape::kScalar, kScale, true,
        "s_a: the attitude loop s_a times faster (Q_ω ÷ s_a², R̃ ÷ s_a⁴) [-]"},
-      {"translation_bandwidth_scale", ParameterShape::kScalar, kPositive, true,
+      {"translation_bandwidth_scale", ParameterShape::kScalar, kScale, true,
        "s_t: the translation loop s_t times faster (Q_v ÷ s_t², R_F ÷ s_t⁴) [-]"},
-      {"R_wheel", ParameterShape::kScalar, kPositive, true, "R̃ of R = diag(R̃·I3, R_F·I3) [-]"},
-      {"R_thrust", ParameterShape::kScalar, kPositive, true, "R_F of R = diag(R̃·I3, R_F·I3) [-]"},
-      {"wheel_momentum_max_Nms", ParameterShape::kScalar, kPositive, false, "H_max [N·m·s]"},
+      {"R_wheel", ParameterShape::kScalar, kWeight, true, "R̃ of R = diag(R̃·I3, R_F·I3) [-]"},
+      {"R_thrust", ParameterShape::kScalar, kWeight, true, "R_F of R = diag(R̃·I3, R_F·I3) [-]"},
+      {"wheel_momentum_max_Nms", ParameterShape::kScalar, kMomentum, false, "H_max [N·m·s]"},
       {"initial_position_offset_m", ParameterShape::kVector, kAny, false,
        "added to the base r_CD_O in O [m]"},
       {"initial_velocity_offset_m_s", ParameterShape::kVector, kAny, false,
        "added to the base v_CD_O in O [m/s]"},
-      {"divergence_distance_m", ParameterShape::kScalar, kPositive, false,
+      {"divergence_distance_m", ParameterShape::kScalar, kDistance, false,
        "the run's divergence distance [m]"},
   };
   return catalogue;

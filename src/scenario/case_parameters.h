@@ -33,6 +33,9 @@ enum class ParameterShape { kScalar, kDirection, kVector };
 struct ParameterRange {
   std::optional<double> min;            ///< value ≥ min
   std::optional<double> exclusive_min;  ///< value > exclusive_min
+  /// value ≤ max: far beyond any mission, so that a sampled or searched range stays one the
+  /// simulation and NLopt can work in (a spin range to 1e308 deg/s hung COBYLA inside NLopt).
+  std::optional<double> max;
 };
 
 struct CaseParameterInfo {

@@ -27,7 +27,7 @@ struct Bounds {
 
 /// The bounds a case parameter's values must respect (scenario/case_parameters.h).
 inline Bounds BoundsOf(const scenario::ParameterRange& range) {
-  return Bounds{range.min, range.exclusive_min, std::nullopt};
+  return Bounds{range.min, range.exclusive_min, range.max};
 }
 
 class StudyReader {
