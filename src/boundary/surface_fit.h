@@ -38,6 +38,8 @@ namespace tumbledock::boundary {
 
 /// The highest power of a coordinate that modulates the physical model's a and b.
 inline constexpr int kMaxModulationDegree = 3;
+/// The highest total degree of the polynomial surface (its monomials are built up to it).
+inline constexpr int kMaxPolynomialDegree = 12;
 
 enum class SurfaceModelKind { kPolynomial, kTrackingPlusMisalignment };
 const char* ToString(SurfaceModelKind kind);

@@ -47,7 +47,10 @@ void CheckModel(const SurfaceModelSpec& m) {
       throw std::invalid_argument("surface fit: polynomial degree must be >= 0, got " +
                                   std::to_string(m.degree));
     }
-    if (m.degree > 12) throw std::invalid_argument("surface fit: polynomial degree above 12");
+    if (m.degree > kMaxPolynomialDegree) {
+      throw std::invalid_argument("surface fit: polynomial degree above " +
+                                  std::to_string(kMaxPolynomialDegree));
+    }
     if (!m.max_exponents.empty() && m.max_exponents.size() != m.coordinates.size()) {
       throw std::invalid_argument("surface fit: one exponent cap per coordinate needed");
     }

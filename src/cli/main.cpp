@@ -5,7 +5,29 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "engine/ranks.h"
+
+namespace {
+
+/// --threads N: 0 (all cores) up to kMaxThreads (core/input_limits.h, why that limit). Checked as
+/// text before CLI11 converts it, so that 4294967298 is not wrapped into range.
+CLI::Validator ThreadCountValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string limit = std::to_string(tumbledock::kMaxThreads);
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || text.size() > limit.size() + 1 || std::stol(text) > tumbledock::kMaxThreads) {
+          return "expected a whole number of worker threads in 0.." + limit + " (0: all cores), got " +
+                 text + "; more threads than cores gain nothing and the OpenMP runtime fails long "
+                 "before 10^5";
+        }
+        return "";
+      },
+      "0.." + std::to_string(tumbledock::kMaxThreads));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace tumbledock;
@@ -21,8 +43,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("study", run.study_path,
                       std::string("Study file (default: ") + app::kDefaultStudy + ")");
   run_cmd->add_option("--out", run.out_dir, "Output folder (default: reports/<study name>)");
-  run_cmd->add_option("--threads", run.threads, "Worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--threads", run.threads,
+                      "Worker threads, 0.." + std::to_string(kMaxThreads) + " (default: all cores)")
+      ->check(ThreadCountValidator());
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
   run_cmd->add_flag("--resume", run.resume,
                     "Campaigns: run only the cases missing from OUT/cases.jsonl (refused when "

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "report/html_report_internal.h"
 #include "schema/json_io.h"
 #include "schema/schema_validation.h"
@@ -107,7 +108,7 @@ void WriteHtmlReport(const std::string& directory) {
     throw ConfigError(directory, "",
                       "not a run folder: " + path + " does not exist (run a study into it first)");
   }
-  const json report = schema::ReadJsonFile(path);
+  const json report = schema::ReadJsonFile(path, kMaxReportFileBytes);
   std::vector<ConfigIssue> issues = schema::ValidateWithSchema(report, schema::ReportSchema(), path);
   if (!issues.empty()) throw ConfigError(std::move(issues));
   WriteFileAtomically((fs::path(directory) / kHtmlReportFile).string(),

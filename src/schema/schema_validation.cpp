@@ -1,5 +1,8 @@
 #include "schema/schema_validation.h"
 
+#include <cstdint>
+#include <limits>
+#include <regex>
 #include <set>
 #include <utility>
 
@@ -15,15 +18,19 @@ namespace {
 
 using nlohmann::json;
 
+/// A JSON Pointer token (RFC 6901: '~' → "~0", '/' → "~1").
+std::string EscapeToken(const std::string& token) {
+  std::string escaped;
+  for (char c : token) escaped += c == '~' ? std::string("~0") : c == '/' ? "~1" : std::string(1, c);
+  return escaped;
+}
+
 // valijson names a location as {"<root>", "[key]", "[0]", ...}.
 std::string PointerFromContext(const std::vector<std::string>& context) {
   std::string pointer;
   for (const std::string& part : context) {
     if (part.size() >= 2 && part.front() == '[' && part.back() == ']') {
-      std::string token = part.substr(1, part.size() - 2);
-      std::string escaped;
-      for (char c : token) escaped += c == '~' ? std::string("~0") : c == '/' ? "~1" : std::string(1, c);
-      pointer += "/" + escaped;
+      pointer += "/" + EscapeToken(part.substr(1, part.size() - 2));
     }
   }
   return pointer;
@@ -86,6 +93,75 @@ void NameEnumValues(const json& schema, const json& document, const std::string&
   *message = "got " + document.at(at).dump() + ", expected one of: " + allowed;
 }
 
+/// A const mismatch names the value given and the one expected.
+void NameConstValue(const json& schema, const json& document, const std::string& pointer,
+                    std::string* message) {
+  if (message->find("Failed to match expected value set by 'const'") != 0) return;
+  const json* sub = SubschemaAt(schema, pointer);
+  const json::json_pointer at(pointer);
+  if (sub == nullptr || !sub->contains("const") || !document.contains(at)) return;
+  *message = "got " + document.at(at).dump() + ", expected " + (*sub)["const"].dump();
+}
+
+/// valijson prints bounds with %f ("1000.000000"): an integer bound reads as written.
+std::string WithoutZeroDecimals(std::string message) {
+  static const std::regex kZeroDecimals(R"((\d)\.000000\b)");
+  return std::regex_replace(message, kZeroDecimals, "$1");
+}
+
+/// Integers above 2^63 − 1 (valijson's adapter reads them as int64, so 2^64 − 1 became −1 and was
+/// reported as "≥ 0"): each is an issue naming the schema's maximum at its place; where the schema
+/// has none, the issue goes to `without_maximum` (the study reader knows the real limit and says
+/// it, unless other schema issues stop the load first). Walked with an explicit stack: a 16 MiB
+/// study can nest millions of arrays.
+std::vector<ConfigIssue> OversizedIntegers(const json& document, const json& schema,
+                                           const std::string& file,
+                                           std::vector<ConfigIssue>* without_maximum) {
+  // Each visited node keeps its parent and token only: its pointer is built for an issue alone
+  // (a pointer per node would be quadratic in the depth).
+  struct Visit {
+    const json* node;
+    std::size_t parent;
+    std::string token;
+  };
+  constexpr std::size_t kNoParent = static_cast<std::size_t>(-1);
+  const auto pointer_of = [](const std::vector<Visit>& visits, std::size_t at) {
+    std::vector<const std::string*> tokens;
+    for (; visits[at].parent != kNoParent; at = visits[at].parent) tokens.push_back(&visits[at].token);
+    std::string pointer;
+    for (auto it = tokens.rbegin(); it != tokens.rend(); ++it) pointer += "/" + EscapeToken(**it);
+    return pointer;
+  };
+  std::vector<ConfigIssue> issues;
+  std::vector<Visit> visits = {{&document, kNoParent, ""}};
+  std::vector<std::size_t> pending = {0};
+  while (!pending.empty()) {
+    const std::size_t at = pending.back();
+    pending.pop_back();
+    const json* node = visits[at].node;
+    if (node->is_object() || node->is_array()) {
+      std::size_t index = 0;
+      for (auto it = node->begin(); it != node->end(); ++it, ++index) {
+        visits.push_back({&*it, at, node->is_object() ? it.key() : std::to_string(index)});
+        pending.push_back(visits.size() - 1);
+      }
+      continue;
+    }
+    if (!node->is_number_unsigned() ||
+        node->get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      continue;
+    }
+    const std::string pointer = pointer_of(visits, at);
+    const json* sub = SubschemaAt(schema, pointer);
+    const bool has_maximum = sub != nullptr && sub->contains("maximum");
+    const std::string limit = has_maximum ? "expected an integer ≤ " + (*sub)["maximum"].dump()
+                                          : "expected an integer ≤ 9223372036854775807 (2^63 − 1)";
+    (has_maximum ? issues : *without_maximum)
+        .push_back(ConfigIssue{file, pointer, limit + ", got " + node->dump()});
+  }
+  return issues;
+}
+
 }  // namespace
 
 // The texts are part of the binary, so a parse failure is a build bug (caught by the tests).
@@ -108,8 +184,13 @@ std::vector<ConfigIssue> ValidateWithSchema(const json& document, const json& sc
   valijson::Validator validator;
   valijson::ValidationResults results;
   valijson::adapters::NlohmannJsonAdapter target(document);
-  std::vector<ConfigIssue> issues;
+  std::vector<ConfigIssue> unbounded;
+  std::vector<ConfigIssue> issues = OversizedIntegers(document, schema, file, &unbounded);
+  std::set<std::string> oversized;
+  for (const ConfigIssue& issue : issues) oversized.insert(issue.json_pointer);
+  for (const ConfigIssue& issue : unbounded) oversized.insert(issue.json_pointer);
   if (validator.validate(compiled, target, &results)) return issues;
+  const std::size_t oversized_issues = issues.size();
 
   std::set<std::pair<std::string, std::string>> seen;
   valijson::ValidationResults::Error error;
@@ -118,6 +199,9 @@ std::vector<ConfigIssue> ValidateWithSchema(const json& document, const json& sc
     std::string message = error.description;
     PointAtUnknownKey(&pointer, &message);
     NameEnumValues(schema, document, pointer, &message);
+    NameConstValue(schema, document, pointer, &message);
+    message = WithoutZeroDecimals(std::move(message));
+    if (oversized.count(pointer) > 0) continue;  // said above, with the real limit
     // valijson also reports each enclosing object/schema that failed: keep the leaves.
     if (message.find("Failed to validate against schema associated with property") == 0 ||
         message.find("Failed to validate item #") == 0 ||
@@ -129,6 +213,9 @@ std::vector<ConfigIssue> ValidateWithSchema(const json& document, const json& sc
       issues.push_back(ConfigIssue{file, pointer, message});
     }
   }
+  // Only the wrapped integers failed: the reader range-checks them against their real limits.
+  if (issues.size() == oversized_issues && !unbounded.empty()) return issues;
+  issues.insert(issues.end(), unbounded.begin(), unbounded.end());
   if (issues.empty()) {
     issues.push_back(ConfigIssue{file, "", "does not conform to its JSON schema"});
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/input_limits.h"
+
 namespace tumbledock::study {
 namespace {
 
@@ -20,6 +22,26 @@ std::string Known() {
     s += (s.empty() ? "" : ", ") + name;
   }
   return s;
+}
+
+/// The points of a grid design (the product of its coordinates' points), refused above
+/// kMaxBoundaryPoints at /boundary/coordinates: multiplied as doubles, since four coordinates of
+/// 1000 points (10¹² points) grew to 3.6 GB before the allocation failed.
+long CheckedGridPoints(StudyReader& r, const std::vector<BoundaryCoordinate>& coordinates) {
+  double points = 1.0;
+  std::string product;
+  for (const BoundaryCoordinate& c : coordinates) {
+    points *= static_cast<double>(c.points);
+    product += (product.empty() ? "" : " × ") + std::to_string(c.points) + " " + c.name;
+  }
+  if (points > static_cast<double>(kMaxBoundaryPoints)) {
+    r.AddIssue("/boundary/coordinates",
+               "the grid has " + ShowCount(points) + " points (" + product +
+                   "), more than the limit of " + ShowCount(static_cast<double>(kMaxBoundaryPoints)) +
+                   " boundary points; use fewer points per coordinate");
+    return 1;
+  }
+  return static_cast<long>(points);
 }
 
 }  // namespace
@@ -80,10 +102,10 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
     if (r.Has("/boundary/points")) {
       r.AddIssue("/boundary/points", "a grid's points are the product of its coordinates' points");
     }
-    b.points = 1;
-    for (const BoundaryCoordinate& c : b.coordinates) b.points *= c.points;
+    b.points = CheckedGridPoints(r, b.coordinates);
   } else {
-    b.points = r.Integer("/boundary/points", defaults.points, Bounds{1.0, std::nullopt, 100000.0});
+    b.points = r.Integer("/boundary/points", defaults.points,
+                         Bounds{1.0, std::nullopt, static_cast<double>(kMaxBoundaryPoints)});
   }
 
   // Root finder along the spin magnitude [deg/s].
@@ -94,8 +116,8 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
   b.spin.x_lo = r.Number(s + "/initial_lower", spin.x_lo, Bounds::NonNegative());
   b.spin.x_hi = r.Number(s + "/initial_upper", spin.x_hi, Bounds::Positive());
   b.spin.x_tolerance_abs = r.Number(s + "/tolerance", spin.x_tolerance_abs, Bounds::Positive());
-  b.spin.max_evaluations = static_cast<int>(
-      r.Integer(s + "/max_evaluations", spin.max_evaluations, Bounds{2.0, std::nullopt, 1000.0}));
+  b.spin.max_evaluations = r.SmallInteger(s + "/max_evaluations", spin.max_evaluations,
+                                          Bounds{2.0, std::nullopt, 1000.0});
   b.spin.expand_factor =
       r.Number(s + "/expand_factor", spin.expand_factor, Bounds{std::nullopt, 1.0, 100.0});
   if (!(b.spin.x_min <= b.spin.x_lo && b.spin.x_lo < b.spin.x_hi && b.spin.x_hi <= b.spin.x_max)) {
@@ -113,11 +135,8 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
   if (b.fit.model == boundary::SurfaceModelKind::kPolynomial) {
     // Read (and so recorded in the resolved study) only for the polynomial: the resolved study
     // of a physical-model fit must load again.
-    b.fit.degree = static_cast<int>(r.Integer("/boundary/fit/degree", defaults.fit.degree));
-    if (b.fit.degree < 0 || b.fit.degree > 12) {
-      r.AddIssue("/boundary/fit/degree", "a polynomial's total degree must be 0..12, got " +
-                                             std::to_string(b.fit.degree));
-    }
+    b.fit.degree = r.SmallInteger("/boundary/fit/degree", defaults.fit.degree,
+                                  Bounds::Closed(0, boundary::kMaxPolynomialDegree));
   } else if (r.Has("/boundary/fit/degree")) {
     r.AddIssue("/boundary/fit/degree", "only the polynomial model has a degree");
   }
@@ -134,8 +153,9 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
                        "closed form; only the other coordinates have a modulation degree");
         continue;
       }
-      const double max_degree = polynomial ? 12.0 : boundary::kMaxModulationDegree;
-      b.fit.max_exponents[j] = static_cast<int>(r.Integer(at, 0, Bounds{0.0, std::nullopt, max_degree}));
+      const double max_degree = polynomial ? boundary::kMaxPolynomialDegree
+                                           : boundary::kMaxModulationDegree;
+      b.fit.max_exponents[j] = r.SmallInteger(at, 0, Bounds{0.0, std::nullopt, max_degree});
     }
     const json& degrees = section.at("fit").at("degrees");
     for (auto it = degrees.begin(); degrees.is_object() && it != degrees.end(); ++it) {
@@ -155,8 +175,8 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
                                   : boundary::LossKind::kSquared;
   b.fit.loss_scale =
       r.Number("/boundary/fit/loss_scale_deg_s", defaults.fit.loss_scale, Bounds::Positive());
-  b.fit.cv_folds = static_cast<int>(
-      r.Integer("/boundary/fit/cv_folds", defaults.fit.cv_folds, Bounds{0.0, std::nullopt, 1000.0}));
+  b.fit.cv_folds = r.SmallInteger("/boundary/fit/cv_folds", defaults.fit.cv_folds,
+                                  Bounds{0.0, std::nullopt, 1000.0});
   if (b.fit.cv_folds == 1) r.AddIssue("/boundary/fit/cv_folds", "k-fold needs k >= 2 (0: none)");
   if (!r.HasIssues()) {
     const boundary::SurfaceModelSpec m = b.SurfaceModel(base);
@@ -184,8 +204,8 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
                    ? b.spin.x_tolerance_abs / (b.verification.outside_factor - 1.0)
                    : 0.0,
                Bounds::NonNegative());
-  b.verification.refinement_rounds = static_cast<int>(
-      r.Integer(v + "/refinement_rounds", check.refinement_rounds, Bounds{0.0, std::nullopt, 10.0}));
+  b.verification.refinement_rounds = r.SmallInteger(
+      v + "/refinement_rounds", check.refinement_rounds, Bounds{0.0, std::nullopt, 10.0});
   {
     // Defaults scale with the inner search's dimension: the check must search at least as hard
     // per coordinate as an adequate inner search (search/search_settings.h).
@@ -194,13 +214,13 @@ boundary::BoundarySpec ReadBoundarySpec(StudyReader& r, const SimulationSpec& ba
     b.verification.independent_samples =
         r.Integer(at + "/samples", check.kIndependentSamplesPerCoordinate * dims,
                   Bounds{0.0, std::nullopt, 1.0e6});
-    b.verification.independent_polishes = static_cast<int>(
-        r.Integer(at + "/polishes", check.independent_polishes, Bounds{0.0, std::nullopt, 100.0}));
+    b.verification.independent_polishes = r.SmallInteger(
+        at + "/polishes", check.independent_polishes, Bounds{0.0, std::nullopt, 100.0});
     b.verification.independent_polish_evaluations =
         r.Integer(at + "/polish_evaluations", check.kPolishEvaluationsPerCoordinate * dims,
                   Bounds{0.0, std::nullopt, 1.0e6});
-    b.verification.max_corrections = static_cast<int>(
-        r.Integer(at + "/max_corrections", check.max_corrections, Bounds{0.0, std::nullopt, 20.0}));
+    b.verification.max_corrections = r.SmallInteger(
+        at + "/max_corrections", check.max_corrections, Bounds{0.0, std::nullopt, 20.0});
     if (b.verification.independent_samples == 0 && b.verification.independent_polishes == 0) {
       r.AddIssue(at, "the independent search needs samples or polishes");
     }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/constants.h"
+#include "core/input_limits.h"
 #include "scenario/case_parameters.h"
 
 namespace tumbledock::study {
@@ -17,6 +18,26 @@ using scenario::ParameterShape;
 using Shape = scenario::ParameterShape;
 
 std::vector<double> ToVector(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// The cases of a sweep grid (the product of its axes' points), refused above
+/// kMaxCampaignCases at /campaign/grid before any case exists. Multiplied as doubles: three
+/// axes of 10⁵ points overflow nothing but would allocate 10¹⁵ case records.
+long CheckedGridCases(StudyReader& r, const std::vector<analysis::GridAxis>& grid) {
+  double cases = 1.0;
+  std::string product;
+  for (const analysis::GridAxis& axis : grid) {
+    cases *= static_cast<double>(std::max<std::size_t>(1, axis.values.size()));
+    product += (product.empty() ? "" : " × ") + std::to_string(axis.values.size()) + " " + axis.name;
+  }
+  if (cases > static_cast<double>(kMaxCampaignCases)) {
+    r.AddIssue("/campaign/grid", "the grid has " + ShowCount(cases) + " cases (" + product +
+                                     "), more than the limit of " +
+                                     ShowCount(static_cast<double>(kMaxCampaignCases)) +
+                                     " cases of a campaign; use fewer points per axis");
+    return 1;
+  }
+  return static_cast<long>(cases);
+}
 
 analysis::ParameterDistribution ReadDistribution(StudyReader& r, const std::string& name,
                                                  const CaseParameterInfo& info) {
@@ -202,7 +223,6 @@ analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uin
       r.AddIssue("/campaign/grid", "a sweep grid has one to three parameters, got " +
                                        std::to_string(section["grid"].size()));
     }
-    long cases = 1;
     for (const auto& [name, axis_json] : section["grid"].items()) {
       const CaseParameterInfo* info = scenario::FindCaseParameter(name);
       if (info == nullptr) {
@@ -210,15 +230,16 @@ analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uin
         continue;
       }
       design.grid.push_back(ReadAxis(r, name, *info));
-      cases *= std::max<long>(1, static_cast<long>(design.grid.back().values.size()));
     }
-    design.cases = cases;  // not written into the resolved study: a sweep must not give it
+    // not written into the resolved study: a sweep must not give it
+    design.cases = CheckedGridCases(r, design.grid);
     return design;
   }
   if (section.contains("grid")) {
     r.AddIssue("/campaign/grid", "a grid belongs to kind sweep; a montecarlo draws parameters");
   }
-  design.cases = r.Integer("/campaign/cases", design.cases, Bounds{1.0, std::nullopt, 1.0e7});
+  design.cases = r.Integer("/campaign/cases", design.cases,
+                           Bounds{1.0, std::nullopt, static_cast<double>(kMaxCampaignCases)});
   if (!r.Has("/campaign/cases")) r.AddIssue("/campaign/cases", "missing: the number of cases N");
   const std::string sampling =
       r.Choice("/campaign/sampling", ToString(design.sampling), {"random", "lhs", "sobol"});
@@ -226,10 +247,21 @@ analysis::CampaignDesign ReadCampaignDesign(StudyReader& r, bool sweep, std::uin
                     : sampling == "sobol" ? analysis::Sampling::kSobol
                                           : analysis::Sampling::kRandom;
   design.parameters = ReadDistributions(r);
-  if (design.sampling == analysis::Sampling::kSobol) {
-    int dimensions = 0;
-    for (const analysis::ParameterDistribution& p : design.parameters) dimensions += p.Dimensions();
-    if (dimensions > 3667) r.AddIssue("/campaign/parameters", "Sobol supports 3667 dimensions");
+  int dimensions = 0;
+  for (const analysis::ParameterDistribution& p : design.parameters) dimensions += p.Dimensions();
+  if (design.sampling == analysis::Sampling::kSobol && dimensions > 3667) {
+    r.AddIssue("/campaign/parameters", "Sobol supports 3667 dimensions");
+  }
+  // A Latin hypercube holds one permutation of the N cases per dimension (analysis/sampling.cpp).
+  const double permutation_entries = static_cast<double>(design.cases) * dimensions;
+  if (design.sampling == analysis::Sampling::kLatinHypercube &&
+      permutation_entries > kMaxLatinHypercubeEntries) {
+    r.AddIssue("/campaign/cases",
+               "a Latin hypercube of " + std::to_string(design.cases) + " cases over " +
+                   std::to_string(dimensions) + " dimensions holds " +
+                   ShowCount(permutation_entries) + " permutation entries, more than the limit of " +
+                   ShowCount(kMaxLatinHypercubeEntries) +
+                   "; use fewer cases or sampling \"sobol\" or \"random\" (no such table)");
   }
   return design;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/input_limits.h"
+
 namespace tumbledock::study {
 namespace {
 
@@ -11,6 +13,42 @@ scenario::RunQuantity ReadQuantity(StudyReader& r, const std::string& at,
                                    scenario::RunQuantity fallback) {
   const std::string name = r.Choice(at, scenario::ToString(fallback), scenario::RunQuantityNames());
   return scenario::RunQuantityNamed(name).value_or(fallback);
+}
+
+/// Subset simulation holds every level's samples (inputs and outputs) in OpenTURNS at once.
+void CheckReliabilitySize(StudyReader& r, const analysis::ReliabilitySettings& a) {
+  const double samples = static_cast<double>(a.samples_per_level) * a.max_levels;
+  if (samples > static_cast<double>(kMaxProbabilisticSamples)) {
+    r.AddIssue("/reliability/samples_per_level",
+               std::to_string(a.samples_per_level) + " samples per level × " +
+                   std::to_string(a.max_levels) + " levels (/reliability/max_levels) are " +
+                   ShowCount(samples) + " simulations, more than the limit of " +
+                   ShowCount(static_cast<double>(kMaxProbabilisticSamples)) +
+                   " of a probabilistic study");
+  }
+}
+
+/// The Sobol' design has N·(D + 2) points, all held at once, and each bootstrap resample
+/// recomputes the indices over all of them.
+void CheckSensitivitySize(StudyReader& r, const analysis::SensitivitySettings& a, int dimensions) {
+  const double points = static_cast<double>(a.base_samples) * (dimensions + 2);
+  if (points > static_cast<double>(kMaxProbabilisticSamples)) {
+    r.AddIssue("/sensitivity/base_samples",
+               "N = " + std::to_string(a.base_samples) + " over D = " + std::to_string(dimensions) +
+                   " uncertain dimensions is a design of N·(D + 2) = " + ShowCount(points) +
+                   " simulations, more than the limit of " +
+                   ShowCount(static_cast<double>(kMaxProbabilisticSamples)) +
+                   " of a probabilistic study");
+    return;
+  }
+  const double work = points * static_cast<double>(a.bootstrap);
+  if (work > kMaxBootstrapWork) {
+    r.AddIssue("/sensitivity/bootstrap",
+               std::to_string(a.bootstrap) + " bootstrap resamples of a design of " +
+                   ShowCount(points) + " points are " + ShowCount(work) +
+                   " point visits, more than the limit of " + ShowCount(kMaxBootstrapWork) +
+                   "; lower bootstrap or base_samples");
+  }
 }
 
 }  // namespace
@@ -49,15 +87,15 @@ ReliabilitySpec ReadReliabilitySpec(StudyReader& r, const scenario::SimulationSp
                    "(e.g. 1000 × 0.1 = 100 chains of 10 steps)");
   }
   a.proposal_range = r.Number("/reliability/proposal_range", a.proposal_range, Bounds::Positive());
-  a.max_levels = static_cast<int>(
-      r.Integer("/reliability/max_levels", 8, Bounds{1.0, std::nullopt, 30.0}));
+  a.max_levels = r.SmallInteger("/reliability/max_levels", 8, Bounds{1.0, std::nullopt, 30.0});
   a.crude_comparison = r.Boolean("/reliability/crude_comparison", a.crude_comparison);
-  a.failure_points = static_cast<int>(
-      r.Integer("/reliability/failure_points", a.failure_points, Bounds{1.0, std::nullopt, 100.0}));
+  CheckReliabilitySize(r, a);
+  a.failure_points = r.SmallInteger("/reliability/failure_points", a.failure_points,
+                                    Bounds{1.0, std::nullopt, 100.0});
   return s;
 }
 
-SensitivitySpec ReadSensitivitySpec(StudyReader& r) {
+SensitivitySpec ReadSensitivitySpec(StudyReader& r, int dimensions) {
   SensitivitySpec s;
   analysis::SensitivitySettings& a = s.settings;
   if (r.Has("/sensitivity/outputs")) {
@@ -91,6 +129,7 @@ SensitivitySpec ReadSensitivitySpec(StudyReader& r) {
   }
   a.bootstrap = r.Integer("/sensitivity/bootstrap", a.bootstrap, Bounds{1.0, std::nullopt, 1.0e5});
   a.confidence = r.Number("/sensitivity/confidence", a.confidence, Bounds{std::nullopt, 0.0, 0.999});
+  CheckSensitivitySize(r, a, dimensions);
   return s;
 }
 

@@ -35,7 +35,7 @@ struct SensitivitySpec {
 /// Reads /reliability; `simulation` (the study's base, limits as given) supplies the default
 /// threshold.
 ReliabilitySpec ReadReliabilitySpec(StudyReader& reader, const scenario::SimulationSpec& simulation);
-/// Reads /sensitivity.
-SensitivitySpec ReadSensitivitySpec(StudyReader& reader);
+/// Reads /sensitivity; `dimensions` (the uncertainty's, D) sizes its design N·(D + 2).
+SensitivitySpec ReadSensitivitySpec(StudyReader& reader, int dimensions);
 
 }  // namespace tumbledock::study

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/input_limits.h"
 
 namespace tumbledock::study {
 namespace {
@@ -113,16 +114,22 @@ OptimiserSettings ReadOptimiser(StudyReader& r, const std::string& at, Optimiser
   }
   o.local_evaluations = r.Integer(at + "/local_evaluations", o.local_evaluations,
                                   Bounds{0.0, std::nullopt, 1.0e7});
-  o.local_starts = static_cast<int>(r.Integer(at + "/local_starts", o.local_starts,
-                                              Bounds{0.0, std::nullopt, 1000.0}));
+  o.local_starts = r.SmallInteger(at + "/local_starts", o.local_starts,
+                                  Bounds{0.0, std::nullopt, 1000.0});
   o.xtol_rel = r.Number(at + "/xtol_rel", o.xtol_rel, Bounds::NonNegative());
   o.ftol_rel = r.Number(at + "/ftol_rel", o.ftol_rel, Bounds::NonNegative());
   o.max_time_s = r.Number(at + "/max_time_s", o.max_time_s, Bounds::NonNegative());
-  o.population = static_cast<int>(r.Integer(at + "/population", o.population,
-                                            Bounds{0.0, std::nullopt, 1.0e6}));
+  o.population = r.SmallInteger(at + "/population", o.population,
+                                Bounds{0.0, std::nullopt, 1.0e6});
   o.random_comparison = r.Boolean(at + "/random_comparison", o.random_comparison);
   if (o.algorithm == "MLSL" && o.local_algorithm == "none") {
     r.AddIssue(at + "/local_algorithm", "MLSL needs a local algorithm");
+  }
+  // Every evaluation stays in the search's history and the screening sample is drawn at once.
+  if (const long budget = SearchBudget(o); budget > kMaxSearchEvaluations) {
+    r.AddIssue(at, std::to_string(budget) + " evaluations (screening + max_evaluations + " +
+                       "local_starts × local_evaluations), more than the limit of " +
+                       std::to_string(kMaxSearchEvaluations) + " evaluations of one search");
   }
   return o;
 }
@@ -168,6 +175,31 @@ void ReadDesignVariables(StudyReader& r, const std::string& at, DesignSpec* d) {
   if (!varied && !inverted) {
     r.AddIssue(at, "nothing to design: every weight scale given has min = max");
   }
+}
+
+/// A design runs one worst-case search of the full budget per curve point, per outer evaluation
+/// and for the baseline (search/design.cpp), every history kept: their product is bounded.
+void CheckDesignSize(StudyReader& r, const std::string& at, const DesignSpec& d, long budget) {
+  const double searches = static_cast<double>(d.curve_points) + d.outer_evaluations + 1.0;
+  const double total = searches * static_cast<double>(budget);
+  if (total > static_cast<double>(kMaxDesignEvaluations)) {
+    r.AddIssue(at + "/outer_evaluations",
+               std::to_string(d.curve_points) + " curve points + " +
+                   std::to_string(d.outer_evaluations) + " outer evaluations + 1 baseline, each a " +
+                   "search of " + std::to_string(budget) + " evaluations, are " + ShowCount(total) +
+                   " simulations, more than the limit of " +
+                   ShowCount(static_cast<double>(kMaxDesignEvaluations)) +
+                   " of a design; lower them or the search budget");
+  }
+}
+
+/// A list whose every entry costs a whole search (warm starts, the sizing table): at most
+/// kMaxSearchListEntries entries. Returns whether `list` is within it.
+bool CheckListLength(StudyReader& r, const std::string& at, const json& list) {
+  if (list.size() <= static_cast<std::size_t>(kMaxSearchListEntries)) return true;
+  r.AddIssue(at, std::to_string(list.size()) + " entries, more than the limit of " +
+                     std::to_string(kMaxSearchListEntries));
+  return false;
 }
 
 }  // namespace
@@ -225,7 +257,7 @@ search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind,
     const json& starts = r.document().at(json::json_pointer("/search/warm_starts"));
     if (kind == SearchKind::kDesign) {
       r.AddIssue("/search/warm_starts", "only meaningful for kinds worstcase and sizing");
-    } else {
+    } else if (CheckListLength(r, "/search/warm_starts", starts)) {
       // Kept in the resolved study, so a part's report reruns with the same starts.
       r.resolved()[json::json_pointer("/search/warm_starts")] = starts;
       for (std::size_t k = 0; k < starts.size(); ++k) {
@@ -256,10 +288,11 @@ search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind,
                  "above the simulation's time limit " + Str(simulation.settings.duration) +
                      " s: no run lasts that long");
     }
-    d.curve_points = static_cast<int>(r.Integer(at + "/curve_points", d.curve_points,
-                                                Bounds{1.0, std::nullopt, 1000.0}));
+    d.curve_points = r.SmallInteger(at + "/curve_points", d.curve_points,
+                                    Bounds{1.0, std::nullopt, 1000.0});
     d.outer_evaluations = r.Integer(at + "/outer_evaluations", d.outer_evaluations,
                                     Bounds{0.0, std::nullopt, 1.0e5});
+    CheckDesignSize(r, at, d, SearchBudget(spec.optimiser));
     for (const search::DesignVariable& v : d.variables) {
       if (spec.uncertain.Find(v.name) != nullptr) {
         r.AddIssue("/search/uncertain/" + v.name,
@@ -274,7 +307,8 @@ search::SearchSpec ReadSearchSpec(StudyReader& r, SearchKind kind,
     s.margin = r.Number("/search/sizing/margin", s.margin, Bounds{1.0, std::nullopt, std::nullopt});
     if (r.Has("/search/sizing/spin_max_deg_s")) {
       const json& v = r.document().at(json::json_pointer("/search/sizing/spin_max_deg_s"));
-      for (std::size_t k = 0; k < v.size(); ++k) {
+      const std::size_t entries = CheckListLength(r, "/search/sizing/spin_max_deg_s", v) ? v.size() : 0;
+      for (std::size_t k = 0; k < entries; ++k) {
         s.spin_max_deg_s.push_back(r.RequiredNumber(
             "/search/sizing/spin_max_deg_s/" + std::to_string(k), Bounds::Positive()));
       }

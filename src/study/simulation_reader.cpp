@@ -5,6 +5,7 @@
 
 #include "core/constants.h"
 #include "core/diagonal_values.h"
+#include "core/input_limits.h"
 #include "core/error.h"
 #include "scenario/auto_weights.h"
 
@@ -215,6 +216,32 @@ ControlSpec ReadControl(StudyReader& r, const dynamics::ChaserModel& chaser, boo
   return c;
 }
 
+/// A run's control steps (duration × rate: time) and kept trajectory samples (duration / output
+/// step: memory, a simulation keeps every one) within core/input_limits.h, checked before the run.
+void CheckRunSize(StudyReader& r, const sim::SimulationSettings& s) {
+  const std::string duration_at =
+      r.Has("/simulation/duration_orbits") ? "/simulation/duration_orbits" : "/simulation/duration_s";
+  const double steps = s.duration / s.control_period;
+  if (!(steps <= kMaxControlSteps)) {
+    r.AddIssue(duration_at, "a duration of " + ShowNumber(s.duration) + " s at " +
+                                ShowNumber(1.0 / s.control_period) + " Hz (/control/rate_hz) is " +
+                                ShowCount(steps) + " control steps, more than the limit of " +
+                                ShowCount(kMaxControlSteps) +
+                                "; shorten the run or lower the control rate");
+    return;
+  }
+  const double samples = s.duration / s.output_step + 1.0;
+  constexpr auto kMaxSamples = static_cast<double>(kMaxTrajectorySamples);
+  if (!(samples <= kMaxSamples)) {
+    r.AddIssue("/simulation/output_step_s",
+               "an output step of " + ShowNumber(s.output_step) + " s over " +
+                   ShowNumber(s.duration) + " s keeps " + ShowCount(samples) +
+                   " trajectory samples, more than the limit of " + ShowCount(kMaxSamples) +
+                   "; give an output step of at least " +
+                   ShowNumber(s.duration / (kMaxSamples - 1.0)) + " s");
+  }
+}
+
 sim::SimulationSettings ReadSettings(StudyReader& r, const dynamics::OrbitElements& orbit) {
   const sim::SimulationSettings& d = kDefaults.settings;
   sim::SimulationSettings s;
@@ -231,8 +258,8 @@ sim::SimulationSettings ReadSettings(StudyReader& r, const dynamics::OrbitElemen
   } else {
     s.duration = r.Number("/simulation/duration_s", d.duration, Bounds::Positive());
   }
-  s.integration_substeps = static_cast<int>(
-      r.Integer("/simulation/integration_substeps", d.integration_substeps, Bounds::Closed(1, 1000)));
+  s.integration_substeps = r.SmallInteger("/simulation/integration_substeps",
+                                          d.integration_substeps, Bounds::Closed(1, 1000));
   s.output_step = r.Number("/simulation/output_step_s", d.output_step, Bounds::Positive());
   const double ratio = s.output_step / s.control_period;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || ratio < 1.0 - 1e-9) {
@@ -240,10 +267,7 @@ sim::SimulationSettings ReadSettings(StudyReader& r, const dynamics::OrbitElemen
                "must be a whole multiple of the control period 1/rate_hz = " +
                    std::to_string(s.control_period) + " s");
   }
-  if (s.duration / s.control_period > 1e8) {
-    r.AddIssue("/simulation/duration_s", "more than 1e8 control steps; shorten the run or lower "
-                                         "the control rate");
-  }
+  CheckRunSize(r, s);
   s.stop_at_capture = r.Boolean("/simulation/stop_at_capture", d.stop_at_capture);
   const sim::CaptureTolerances& c = d.capture;
   s.capture.distance = r.Number("/simulation/capture/distance_m", c.distance, Bounds::Positive());

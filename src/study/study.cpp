@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/input_limits.h"
 #include "schema/json_io.h"
 #include "schema/schema_validation.h"
 #include "study/boundary_spec.h"
@@ -38,8 +39,11 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
     reader.AddIssue("/name", (reader.Has("/name") ? "" : "(taken from the file name) ") + problem);
   }
   study.description = reader.String("/description", study.description);
-  study.seed = static_cast<std::uint64_t>(reader.Integer(
-      "/seed", static_cast<long>(study.seed), Bounds{0.0, std::nullopt, 9.0e15}));
+  // Seeds stop below 2^53 (the schema's maximum, 9·10^15): every JSON reader of a report (a
+  // double in JavaScript, jq, pandas) gives them back exactly, so a run can be repeated from its
+  // report. Checked as given, so 2^64 − 1 is named as too large, not wrapped to −1.
+  study.seed = static_cast<std::uint64_t>(
+      reader.Integer("/seed", static_cast<long>(study.seed), Bounds::Closed(0, kMaxSeed)));
   study.simulation = ReadSimulationSpec(reader);
   study.assumed_misalignment_follows_true = !reader.Has("/control/sdre/assumed_misalignment");
   if (study.kind == StudyKind::kFeasibility) {
@@ -63,7 +67,11 @@ Study LoadStudyFromJson(const nlohmann::json& document, const std::string& file)
   if (study.kind == StudyKind::kSensitivity ||
       (study.kind == StudyKind::kFeasibility && reader.Has("/sensitivity"))) {
     // A feasibility's sensitivity part reads it (study/feasibility_parts.cpp); checked here.
-    study.sensitivity = ReadSensitivitySpec(reader);
+    int dimensions = 0;
+    for (const analysis::ParameterDistribution& p : study.campaign.parameters) {
+      dimensions += p.Dimensions();
+    }
+    study.sensitivity = ReadSensitivitySpec(reader, dimensions);
   } else if (reader.Has("/sensitivity")) {
     reader.AddIssue("/sensitivity", "only meaningful for kinds sensitivity and feasibility");
   }
@@ -148,7 +156,9 @@ StudyJob Study::Job() const {
   throw InternalError("Study::Job: unknown kind");
 }
 
-Study LoadStudy(const std::string& path) { return LoadStudyFromJson(schema::ReadJsonFile(path), path); }
+Study LoadStudy(const std::string& path) {
+  return LoadStudyFromJson(schema::ReadJsonFile(path, kMaxStudyFileBytes), path);
+}
 
 std::string StudyNameProblem(const std::string& name) {
   const std::string rule =

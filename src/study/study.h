@@ -17,6 +17,8 @@
 namespace tumbledock::study {
 
 inline constexpr int kStudySchemaVersion = 1;
+/// The largest seed (schemas/study.schema.json's maximum): below 2^53, exact in any JSON reader.
+inline constexpr double kMaxSeed = 9.0e15;
 
 struct Study {
   std::string file;         ///< where it was read from ("" when built in memory)

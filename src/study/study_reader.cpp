@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace tumbledock::study {
@@ -11,7 +12,8 @@ using nlohmann::json;
 
 std::string Show(double value) {
   std::ostringstream out;
-  out.precision(12);
+  // 17 significant digits: integers below 2^53 (the integer limits) print exactly.
+  out.precision(std::abs(value) < 1e17 && value == std::floor(value) ? 17 : 12);
   out << value;
   return out.str();
 }
@@ -19,6 +21,16 @@ std::string Show(double value) {
 json ToJson(const Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 }  // namespace
+
+std::string ShowNumber(double value) { return Show(value); }
+
+std::string ShowCount(double count) {
+  if (std::abs(count) < 1e18) return std::to_string(std::llround(count));
+  std::ostringstream out;
+  out.precision(3);
+  out << count;
+  return out.str();
+}
 
 StudyReader::StudyReader(std::string file, const json& document)
     : file_(std::move(file)), document_(document) {}
@@ -101,6 +113,23 @@ double StudyReader::RequiredNumber(const std::string& pointer, const Bounds& b) 
   return Number(pointer, 0.0, b);
 }
 
+bool StudyReader::CheckIntegerBounds(const std::string& pointer, const json& node,
+                                     const Bounds& b) {
+  // Compared as a double before any cast: a cast first would wrap 4294967298 to 2 (as an int)
+  // and 2^64 − 1 to −1 (as a long). Every bound is an integer below 2^53, exact as a double.
+  const double value = node.get<double>();
+  const double lo = b.exclusive_min ? *b.exclusive_min + 1.0 : b.min.value_or(-kMaxExactInteger);
+  const double hi = b.max.value_or(kMaxExactInteger);
+  if (value >= lo && value <= hi) return true;
+  const bool has_lo = b.min || b.exclusive_min;
+  const std::string range = has_lo && (b.max || value > hi)
+                                ? "in " + Show(lo) + ".." + Show(hi)
+                            : value < lo ? "≥ " + Show(lo)
+                                         : "≤ " + Show(hi);
+  AddIssue(pointer, "expected an integer " + range + ", got " + node.dump());
+  return false;
+}
+
 long StudyReader::Integer(const std::string& pointer, long fallback, const Bounds& b) {
   const json* node = Find(pointer);
   if (node == nullptr) {
@@ -111,10 +140,18 @@ long StudyReader::Integer(const std::string& pointer, long fallback, const Bound
     AddIssue(pointer, "expected an integer, got " + node->dump());
     return fallback;
   }
-  const long value = node->get<long>();
-  if (!CheckBounds(pointer, static_cast<double>(value), b)) return fallback;
+  if (!CheckIntegerBounds(pointer, *node, b)) return fallback;
+  const long value = node->get<long>();  // within ±2^53 now: exact
   Record(pointer, value);
   return value;
+}
+
+int StudyReader::SmallInteger(const std::string& pointer, int fallback, const Bounds& b) {
+  Bounds in_int = b;
+  constexpr double kIntMax = std::numeric_limits<int>::max();
+  if (!in_int.max || *in_int.max > kIntMax) in_int.max = kIntMax;
+  if (!in_int.exclusive_min && (!in_int.min || *in_int.min < -kIntMax)) in_int.min = -kIntMax;
+  return static_cast<int>(Integer(pointer, fallback, in_int));
 }
 
 bool StudyReader::Boolean(const std::string& pointer, bool fallback) {

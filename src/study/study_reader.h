@@ -30,6 +30,9 @@ inline Bounds BoundsOf(const scenario::ParameterRange& range) {
   return Bounds{range.min, range.exclusive_min, std::nullopt};
 }
 
+/// 2^53: the integers every JSON reader (a double) holds exactly; the default bounds of an integer.
+inline constexpr double kMaxExactInteger = 9007199254740992.0;
+
 class StudyReader {
  public:
   StudyReader(std::string file, const nlohmann::json& document);
@@ -39,7 +42,11 @@ class StudyReader {
   /// A number without a default: its absence is an issue.
   double RequiredNumber(const std::string& pointer, const Bounds& bounds = {});
   std::optional<double> OptionalNumber(const std::string& pointer, const Bounds& bounds = {});
+  /// An integer (a JSON integer literal: 10.0 and 1e3 are not). Range-checked as given, before
+  /// any cast; without a bound it must lie within ±kMaxExactInteger.
   long Integer(const std::string& pointer, long fallback, const Bounds& bounds = {});
+  /// An integer that must also fit in an int (the bounds are narrowed to int's range).
+  int SmallInteger(const std::string& pointer, int fallback, const Bounds& bounds = {});
   bool Boolean(const std::string& pointer, bool fallback);
   std::string String(const std::string& pointer, const std::string& fallback);
   /// One of `allowed`.
@@ -69,6 +76,8 @@ class StudyReader {
   const nlohmann::json* Find(const std::string& pointer) const;
   void Record(const std::string& pointer, const nlohmann::json& value);
   bool CheckBounds(const std::string& pointer, double value, const Bounds& bounds);
+  bool CheckIntegerBounds(const std::string& pointer, const nlohmann::json& node,
+                          const Bounds& bounds);
 
   std::string file_;
   const nlohmann::json& document_;
@@ -76,6 +85,11 @@ class StudyReader {
   std::vector<ConfigIssue> issues_;
   std::vector<std::string> warnings_;
 };
+
+/// A number for a message: 12 significant digits, integers below 10^17 exactly.
+std::string ShowNumber(double value);
+/// A count for a message: every digit below 10^18 (so a limit is quoted exactly), else 1.2e+20.
+std::string ShowCount(double count);
 
 /// A study name of an enumeration value.
 template <class E>

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "app/run_job.h"
+#include "core/input_limits.h"
 #include "feasibility/requirement_table.h"
 #include "schema/json_io.h"
 #include "study/study.h"
@@ -100,7 +101,7 @@ TEST(FeasibilityComposition, EvidenceIsEveryRunOfThePartsThatRan) {
   EXPECT_EQ(*mc.cases_in_search_set, 6);
   ASSERT_TRUE(wc.warm_starts_from_campaign.has_value());
   EXPECT_EQ(*wc.warm_starts_from_campaign, 3);
-  const json part_report = schema::ReadJsonFile((c.dir / "worstcase" / "report.json").string());
+  const json part_report = schema::ReadJsonFile((c.dir / "worstcase" / "report.json").string(), kMaxReportFileBytes);
   EXPECT_EQ(part_report["study"]["search"]["warm_starts"].size(), 3u);
   // Search ≥ sampling: the worst case is at least the campaign's largest demand in the set.
   ASSERT_TRUE(wc.campaign_largest_in_set.has_value());
@@ -110,7 +111,7 @@ TEST(FeasibilityComposition, EvidenceIsEveryRunOfThePartsThatRan) {
   // The verdict is the requirement rules applied to the evidence, and report.json holds it.
   const feasibility::Assessment again = feasibility::Assess(o.table.rows, o.margin_required);
   EXPECT_EQ(again.verdict, o.assessment.verdict);
-  const json report = schema::ReadJsonFile((c.dir / "report.json").string());
+  const json report = schema::ReadJsonFile((c.dir / "report.json").string(), kMaxReportFileBytes);
   EXPECT_EQ(report["result"]["evidence"]["records"].get<long>(), static_cast<long>(o.evidence.size()));
   EXPECT_EQ(report["result"]["verdict"], feasibility::ToString(o.assessment.verdict));
   EXPECT_EQ(o.simulations, static_cast<long>(o.evidence.size()) + (o.verification ? 1 : 0) +
@@ -143,7 +144,7 @@ TEST(FeasibilityComposition, EvidenceIsEveryRunOfThePartsThatRan) {
   EXPECT_EQ(sentence.rfind(verdict + " (", 0), 0u) << sentence;
   ASSERT_EQ(Part(o, "sensitivity").status, feasibility::PartStatus::kRan)
       << Part(o, "sensitivity").message;
-  const json sensitivity = schema::ReadJsonFile((c.dir / "sensitivity" / "report.json").string());
+  const json sensitivity = schema::ReadJsonFile((c.dir / "sensitivity" / "report.json").string(), kMaxReportFileBytes);
   EXPECT_EQ(o.sensitivity_simulations, sensitivity["result"]["simulations"].get<long>());
   // Its runs are N(D + 2) for the campaign's D uncertain coordinates, none of them evidence.
   EXPECT_EQ(o.sensitivity_simulations,

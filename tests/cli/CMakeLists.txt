@@ -2,6 +2,9 @@
 tumbledock_add_test(cli_bad_input_test SOURCES bad_input_test.cpp DEPS nlohmann_json::nlohmann_json)
 tumbledock_add_test(cli_drift_study_test SOURCES drift_study_test.cpp DEPS tumbledock::dynamics nlohmann_json::nlohmann_json)
 add_dependencies(cli_bad_input_test tumbledock)
+# Inputs the gallery cannot hold (NUL byte, FIFO, /dev/zero, oversized file) and --threads limits.
+tumbledock_add_test(cli_input_file_test SOURCES input_file_test.cpp DEPS tumbledock::core)
+add_dependencies(cli_input_file_test tumbledock)
 add_dependencies(cli_drift_study_test tumbledock)
 tumbledock_add_test(cli_html_report_test SOURCES html_report_browser_test.cpp DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_html_report_test tumbledock)

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/input_limits.h"
 #include "schema/json_io.h"
 #include "schema/schema_validation.h"
 
@@ -41,7 +42,7 @@ TEST(SchemaCrossCheck, EveryStudyValidatesWithValijson) {
   ASSERT_FALSE(studies.empty());
   for (const fs::path& p : studies) {
     const std::vector<ConfigIssue> issues =
-        schema::ValidateWithSchema(schema::ReadJsonFile(p.string()), schema::StudySchema(), p.string());
+        schema::ValidateWithSchema(schema::ReadJsonFile(p.string(), kMaxStudyFileBytes), schema::StudySchema(), p.string());
     EXPECT_TRUE(issues.empty()) << FormatIssues(issues);
   }
 }
@@ -51,7 +52,7 @@ TEST(SchemaCrossCheck, EveryCommittedReportValidatesWithValijson) {
   ASSERT_FALSE(reports.empty());
   for (const fs::path& p : reports) {
     const std::vector<ConfigIssue> issues =
-        schema::ValidateWithSchema(schema::ReadJsonFile(p.string()), schema::ReportSchema(), p.string());
+        schema::ValidateWithSchema(schema::ReadJsonFile(p.string(), kMaxReportFileBytes), schema::ReportSchema(), p.string());
     EXPECT_TRUE(issues.empty()) << FormatIssues(issues);
   }
 }
