@@ -347,8 +347,10 @@ FolderComparison CompareFolders(const fs::path& committed, const fs::path& regen
     result.mismatches.insert(result.mismatches.end(), m.begin(), m.end());
   }
   for (const std::string& file : b) {
-    // restart.jsonl is a resume cache in completion order, not a result: never committed.
-    if (fs::path(file).filename() == "restart.jsonl") continue;
+    // Not results, never committed (.gitignore): restart.jsonl is a resume cache in completion
+    // order, .tumbledock the output folder's marker and lock (app/output_folder.h).
+    const std::string name = fs::path(file).filename().string();
+    if (name == "restart.jsonl" || name == ".tumbledock") continue;
     if (!a.count(file)) result.mismatches.push_back({file, kAbsent, "(present)", "file not in the committed folder"});
   }
   return result;
