@@ -12,6 +12,14 @@ endif()
 option(TUMBLEDOCK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TUMBLEDOCK_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TUMBLEDOCK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# The libFuzzer harnesses of fuzz/ (scripts/fuzz.sh, docs/ci.md); clang only.
+option(TUMBLEDOCK_FUZZ "Build the libFuzzer harnesses (clang), the libraries instrumented" OFF)
+if(TUMBLEDOCK_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "TUMBLEDOCK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+if(TUMBLEDOCK_FUZZ AND TUMBLEDOCK_SANITIZE)
+  message(FATAL_ERROR "TUMBLEDOCK_FUZZ already builds with ASan and UBSan: drop TUMBLEDOCK_SANITIZE")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TumbledockHelpers)
@@ -29,6 +37,12 @@ set(TUMBLEDOCK_LAYERS
 foreach(layer IN LISTS TUMBLEDOCK_LAYERS)
   add_subdirectory(src/${layer})
 endforeach()
+
+# The fuzz harnesses' entry functions (and, with TUMBLEDOCK_FUZZ, the harnesses and their ctest).
+if(TUMBLEDOCK_BUILD_TESTS OR TUMBLEDOCK_FUZZ)
+  enable_testing()
+endif()
+add_subdirectory(fuzz)
 
 if(TUMBLEDOCK_BUILD_TESTS)
   enable_testing()

@@ -3,8 +3,18 @@ function(tumbledock_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
     # GCC 12 reports false positives inside Eigen's fixed-size expressions.
     -Wno-maybe-uninitialized)
+  # -fno-sanitize-recover=all: a UBSan finding stops the program (exit ≠ 0) instead of printing
+  # and going on, so that scripts/sanitize.sh and the fuzzers fail on it.
   if(TUMBLEDOCK_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  # The fuzz build (fuzz/CMakeLists.txt): the code a harness reaches carries libFuzzer's coverage
+  # instrumentation; only the harness executables link libFuzzer itself (-fsanitize=fuzzer).
+  if(TUMBLEDOCK_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
