@@ -196,7 +196,9 @@ CaseRecord MakeErrorRecord(const CaseParameters& p, const std::string& message) 
   return r;
 }
 
-std::optional<CaseRecord> ParseRecord(const std::string& line) {
+namespace {
+
+std::optional<CaseRecord> ParseRecordOrThrow(const std::string& line) {
   const json j = json::parse(line, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object() || !j.contains("index") || !j["index"].is_number_integer() ||
       !j.contains("status") || !j["status"].is_string() || !j.contains("parameters") ||
@@ -231,6 +233,19 @@ std::optional<CaseRecord> ParseRecord(const std::string& line) {
   }
   r.line = line;
   return r;
+}
+
+}  // namespace
+
+std::optional<CaseRecord> ParseRecord(const std::string& line) {
+  // A line of the right shape can still hold a field of the wrong type ("captured": 1,
+  // "message": 5): get<>/value() throw json::type_error on it, which is "not a record" too, as
+  // documented (issue 17; fuzz/regressions/journal/campaign-wrong-types.jsonl).
+  try {
+    return ParseRecordOrThrow(line);
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
 }
 
 CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case,

@@ -103,5 +103,20 @@ TEST(CampaignDiagnosis, ErrorAndOldRecordsCountAsErrorAndUnknown) {
   EXPECT_EQ(s["reason_counts"]["unknown"]["fraction_of_not_captured"].get<double>(), 0.5);
 }
 
+// A torn or foreign line is refused by the result, never by an exception: a field of the wrong
+// type used to throw json::type_error out of ParseRecord (issue 17, the journal fuzz harness).
+TEST(CampaignJournal, WrongTypedFieldIsNotARecord) {
+  const std::string head = R"({"index":1,"status":"ok","parameters":{},)";
+  EXPECT_FALSE(ParseRecord(head + R"("metrics":{"captured":1}})").has_value());
+  EXPECT_FALSE(ParseRecord(head + R"("metrics":{"saturated":"no"}})").has_value());
+  EXPECT_FALSE(ParseRecord(head + R"("message":5,"metrics":{}})").has_value());
+  // A non-string diagnosis reason is ignored (DiagnosisReasonOf checks it), not refused.
+  const std::optional<CaseRecord> ok =
+      ParseRecord(head + R"("metrics":{"captured":true,"diagnosis":{"reason":7}}})");
+  ASSERT_TRUE(ok.has_value());
+  EXPECT_TRUE(ok->captured);
+  EXPECT_EQ(ok->diagnosis_reason, "");
+}
+
 }  // namespace
 }  // namespace tumbledock::analysis
