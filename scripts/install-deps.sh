@@ -14,8 +14,13 @@ packages=(
   libopenmpi-dev openmpi-bin
   gnuplot-nox python3 python3-jsonschema
 )
-# The HTML report check needs a browser; it is only required for the tests.
-if [[ "${1:-}" == "--with-browser" ]]; then packages+=(chromium); fi
+# Only the tests need these: a browser for the HTML report check, and for the fuzz job
+# (scripts/fuzz.sh) clang with libFuzzer and its sanitizer runtimes (libclang-rt-14-dev is only a
+# recommendation of clang), OpenMP for clang (libomp) and llvm-symbolizer (llvm-14) for readable
+# stacks in its reports.
+if [[ "${1:-}" == "--with-browser" ]]; then
+  packages+=(chromium clang libclang-rt-14-dev libomp-dev llvm-14)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
