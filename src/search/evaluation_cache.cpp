@@ -37,9 +37,9 @@ std::optional<std::vector<std::uint8_t>> Unhex(const std::string& s) {
 }
 
 // nlohmann's CBOR reader recurses once per nested array, map or tag, so a deep enough answer
-// (20 000 bytes 0x81 "[[[..." under ASan) overflows the stack (shown through fuzz/journal_reader_fuzz.cpp;
-// fuzz/regressions/journal/restart-deep-cbor.jsonl). An answer is a flat map with a small detail
-// object, so a journal line nested deeper than this is not one of ours.
+// (20 000 bytes 0x81 "[[[..." under ASan) overflows the stack: shown through
+// fuzz/journal_reader_fuzz.cpp, fuzz/regressions/journal/restart-deep-cbor.jsonl. An answer is a
+// flat map with a small detail object, so a line nested deeper than this is not one of ours.
 constexpr std::size_t kMaxAnswerDepth = 256;
 
 // Whether the CBOR items in `b` nest at most `max_depth` containers deep, without recursion.
