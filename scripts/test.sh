@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
 # The whole test suite on a fresh machine: install dependencies (with the browser the HTML
-# report check needs), build, and run every test with ctest.
+# report check needs, and clang for the fuzz job), build, run every test with ctest, then the
+# fuzz job (scripts/fuzz.sh) and, with TUMBLEDOCK_SANITIZE_JOB=1, the ASan + UBSan job
+# (scripts/sanitize.sh): it does not fit CI's time budget (docs/ci.md: what each runs and how long
+# it takes). All run even when one fails; any failure fails the suite.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh" --with-browser
 "$root/scripts/build.sh"
-cd "$root/build"
-ctest --output-on-failure -j"$(nproc)" --timeout 900
+failed=()
+(cd "$root/build" && ctest --output-on-failure -j"$(nproc)" --timeout 900) || failed+=(ctest)
+"$root/scripts/fuzz.sh" || failed+=(fuzz)
+if [[ "${TUMBLEDOCK_SANITIZE_JOB:-0}" == 1 ]]; then
+  "$root/scripts/sanitize.sh" || failed+=(sanitize)
+fi
+if ((${#failed[@]})); then
+  echo "test: failed: ${failed[*]}" >&2
+  exit 1
+fi
