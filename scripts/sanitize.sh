@@ -72,8 +72,9 @@ for s in "$root"/tests/cli/bad_studies/*.json; do
 done
 out=$(mktemp -d)
 trap 'rm -rf "$log" "$out"' EXIT
+# No boundary study: the smallest (tests/support/studies.cpp's) took > 4 min under ASan here.
 for s in tests/cli/studies/feasibility_small.json tests/sanitize/montecarlo_tiny.json \
-         tests/sanitize/worstcase_tiny.json tests/sanitize/boundary_tiny.json; do
+         tests/sanitize/worstcase_tiny.json; do
   t0=$SECONDS
   run "run $(basename "$s")" 0 "$tool" run "$root/$s" --quiet --threads 2 --out "$out/$(basename "$s" .json)"
   echo "sanitize: run $(basename "$s") $((SECONDS - t0)) s" >&2
