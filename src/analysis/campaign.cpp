@@ -146,16 +146,7 @@ class Journal {
   Journal& operator=(const Journal&) = delete;
   /// One write() per record, then fdatasync: a finished case survives any kill.
   void Append(const std::string& line) {
-    const std::string text = line + "\n";
-    std::size_t written = 0;
-    while (written < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        throw std::runtime_error(FileError("cannot write", path_, errno));
-      }
-      written += static_cast<std::size_t>(n);
-    }
+    WriteAll(fd_, line + "\n", path_);
     if (::fdatasync(fd_) != 0) throw std::runtime_error(FileError("cannot sync", path_, errno));
   }
 

@@ -73,13 +73,7 @@ RestartJournal::~RestartJournal() {
 
 void RestartJournal::Append(const std::string& line) {
   // One write() per answer: whole in the file, or (killed mid-write) a torn tail resume drops.
-  const std::string text = line + "\n";
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-    if (n < 0) throw std::runtime_error(FileError("cannot append to", path_, errno));
-    written += static_cast<std::size_t>(n);
-  }
+  WriteAll(fd_, line + "\n", path_);
 }
 
 }  // namespace tumbledock::app

@@ -51,18 +51,6 @@ std::string RandomSuffix() {
   return text;
 }
 
-void WriteAll(int fd, const std::string& text, const std::string& path) {
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(FileError("cannot write", path, errno));
-    }
-    written += static_cast<std::size_t>(n);
-  }
-}
-
 std::string ReadAll(int fd, const std::string& path) {
   std::string text;
   std::vector<char> buffer(1 << 16);
@@ -78,6 +66,18 @@ std::string ReadAll(int fd, const std::string& path) {
 }
 
 }  // namespace
+
+void WriteAll(int fd, const std::string& text, const std::string& path) {
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(FileError("cannot write", path, errno));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+}
 
 std::string FileError(const std::string& what, const std::string& path, int error_number) {
   return what + " " + path + ": " + std::strerror(error_number);

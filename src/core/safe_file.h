@@ -23,6 +23,10 @@ std::string FileError(const std::string& what, const std::string& path, int erro
 /// throws std::runtime_error naming the path and errno's text. Returns the descriptor.
 int OpenNoFollow(const std::string& path, int flags, mode_t mode = 0644);
 
+/// Writes all of `text` to `fd` (short writes and EINTR retried); a failure throws
+/// std::runtime_error naming `path` and errno's text. One call is one append of a journal line.
+void WriteAll(int fd, const std::string& text, const std::string& path);
+
 /// A new file in the folder of `final_path`, named "<final name>.tmp.<12 random hex digits>" and
 /// created with O_CREAT | O_EXCL | O_NOFOLLOW (mode 0644 less the umask), so neither a planted
 /// link nor a file that someone guessed can be opened in its place. Until Commit() renames it onto
