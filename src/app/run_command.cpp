@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/output_folder.h"
 #include "app/progress_printer.h"
+#include "app/run_estimate.h"
 #include "app/run_job.h"
 #include "core/error.h"
 #include "core/safe_file.h"
@@ -144,6 +145,12 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
   target.provenance.study_file = path;
   target.provenance.seed = s.seed;
   target.provenance.threads = context.threads;
+  if (!options.quiet) {
+    // Before anything runs, what it may cost: the ceiling from the study's budgets
+    // (app/run_estimate.h); the progress line's ETA follows once evaluations finish.
+    std::cerr << s.name << ": plan: "
+              << Describe(EstimateRun(s), context.threads * engine::WorldRanks().size) << "\n";
+  }
   const int code = RunJob(s.Job(), target, context);
   if (code == kExitSuccess) WriteHumanReport(dir, options.quiet);
   return code;

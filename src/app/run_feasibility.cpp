@@ -22,10 +22,6 @@ using feasibility::EvidenceRecord;
 using feasibility::PartOutcome;
 using nlohmann::json;
 
-/// Campaign cases handed to the searches as warm starts: the worst few suffice for "search ≥
-/// sampling" (the worst one alone guarantees it); more would spend the search's budget.
-constexpr std::size_t kCampaignWarmStarts = 3;
-
 /// The campaign's records that are points of the search's uncertain set, largest wheel demand
 /// first (captured or not: the search must reach the campaign's largest demand).
 std::vector<const EvidenceRecord*> CampaignPointsInSet(const std::vector<EvidenceRecord>& evidence,

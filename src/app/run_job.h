@@ -48,6 +48,10 @@ boundary::BoundaryRun Run(const boundary::BoundaryJob& job, const RunContext& co
 /// Kinds reliability and sensitivity (app/run_probabilistic.cpp).
 analysis::ReliabilityResult Run(const study::ReliabilityJob& job, const RunContext& context);
 analysis::SensitivityResult Run(const study::SensitivityJob& job, const RunContext& context);
+/// Campaign cases a feasibility study hands to its searches as warm starts: the worst few
+/// suffice for "search ≥ sampling" (the worst one alone guarantees it); more would spend the
+/// search's budget.
+inline constexpr std::size_t kCampaignWarmStarts = 3;
 /// The parts, each a study of its own kind run into its sub-folder, then the verdict.
 feasibility::FeasibilityOutcome Run(const study::FeasibilityJob& job, const RunContext& context);
 

@@ -331,6 +331,14 @@ double VerificationRound::CorrectFraction() const {
                  : std::numeric_limits<double>::quiet_NaN();
 }
 
+long BoundarySimulationCeiling(const BoundaryJob& s) {
+  const BoundaryVerificationSpec& v = s.boundary.verification;
+  const long points = static_cast<long>(s.boundary.PointCoordinates(s.seed).size()) +
+                      v.refinement_rounds * v.points;
+  const long cases = (1 + v.refinement_rounds) * 2 * v.points;
+  return points * PointSimulationCeiling(s) + cases * IndependentSearchCeiling(s);
+}
+
 BoundaryRun RunBoundaryStudy(const BoundaryJob& s, const BoundaryOptions& options) {
   const boundary::BoundarySpec& b = s.boundary;
   BoundaryRun run;

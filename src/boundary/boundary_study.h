@@ -139,6 +139,11 @@ struct BoundaryOptions {
   engine::ProgressObserver progress;  ///< each point, fit and verification as a note (empty: quiet)
 };
 
+/// The most simulations RunBoundaryStudy makes: the planned points and the refinement rounds'
+/// (one point per verification point at most), each of PointSimulationCeiling
+/// (boundary/point_search.h), and every round's two verification cases per verification point.
+long BoundarySimulationCeiling(const BoundaryJob& job);
+
 /// Runs the study (kind boundary). Throws only for bugs; numerical outcomes are statuses.
 BoundaryRun RunBoundaryStudy(const BoundaryJob& job, const BoundaryOptions& options);
 

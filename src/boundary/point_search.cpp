@@ -28,6 +28,20 @@ search::WorstCaseSettings InnerSettings(const BoundaryJob& s) {
   return ws;
 }
 
+/// The independent search of a check or a verification case (warm starts aside).
+search::WorstCaseSettings IndependentSettings(const BoundaryJob& s) {
+  const boundary::BoundaryVerificationSpec& v = s.boundary.verification;
+  search::WorstCaseSettings ws = InnerSettings(s);
+  ws.stop_at_first_saturation = true;  // one saturating member is the whole answer
+  ws.optimiser.screening = v.independent_samples;
+  ws.optimiser.max_evaluations = 0;  // no global algorithm: its fixed first samples (DIRECT's
+                                     // centre and axes) are what the inner search already tried
+  ws.optimiser.local_algorithm = v.independent_polishes > 0 ? "BOBYQA" : "none";
+  ws.optimiser.local_starts = v.independent_polishes;
+  ws.optimiser.local_evaluations = v.independent_polish_evaluations;
+  return ws;
+}
+
 search::UncertainSet SetAt(const BoundaryJob& s, const std::vector<double>& z, double spin_deg_s) {
   const boundary::BoundarySpec& b = s.boundary;
   search::UncertainSet set = s.search.uncertain;
@@ -64,6 +78,13 @@ void AddDistinct(const std::vector<double>& x, std::vector<std::vector<double>>*
   list->push_back(x);
 }
 
+/// The set of any point: the ceilings depend on its searched coordinates, not on their values.
+search::UncertainSet AnySet(const BoundaryJob& s) {
+  std::vector<double> z;
+  for (const BoundaryCoordinate& c : s.boundary.coordinates) z.push_back(c.min);
+  return SetAt(s, z, s.boundary.spin.x_lo);
+}
+
 }  // namespace
 
 std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
@@ -85,18 +106,25 @@ SpinEvaluation IndependentWorstCaseAtSpin(const BoundaryJob& s, const std::vecto
                                           double spin_deg_s,
                                           const std::vector<std::vector<double>>& warm,
                                           std::uint64_t seed) {
-  const boundary::BoundaryVerificationSpec& v = s.boundary.verification;
-  search::WorstCaseSettings ws = InnerSettings(s);
-  ws.stop_at_first_saturation = true;  // one saturating member is the whole answer
+  search::WorstCaseSettings ws = IndependentSettings(s);
   ws.warm_starts = warm;
-  ws.optimiser.screening = v.independent_samples;
-  ws.optimiser.max_evaluations = 0;  // no global algorithm: its fixed first samples (DIRECT's
-                                     // centre and axes) are what the inner search already tried
-  ws.optimiser.local_algorithm = v.independent_polishes > 0 ? "BOBYQA" : "none";
-  ws.optimiser.local_starts = v.independent_polishes;
-  ws.optimiser.local_evaluations = v.independent_polish_evaluations;
   const search::UncertainSet set = SetAt(s, z, spin_deg_s);
   return Summarise(s, spin_deg_s, search::FindWorstCase(s.simulation, set, ws, seed, 1));
+}
+
+long IndependentSearchCeiling(const BoundaryJob& s) {
+  // Warm starts: the point's counterexamples so far and its 2·D neighbours' worst points.
+  const long warm = s.boundary.verification.max_corrections + 2 * static_cast<long>(s.boundary.coordinates.size());
+  return search::WorstCaseCeiling(s.simulation, AnySet(s), IndependentSettings(s), warm);
+}
+
+long PointSimulationCeiling(const BoundaryJob& s) {
+  const BoundarySpec& b = s.boundary;
+  // Each spin's search: the point's counterexamples and its latest spins' worst points.
+  const long warm = b.verification.max_corrections + static_cast<long>(kSpinWarmStarts);
+  const long root = b.spin.max_evaluations *
+                    search::WorstCaseCeiling(s.simulation, AnySet(s), InnerSettings(s), warm);
+  return (1 + b.verification.max_corrections) * (root + IndependentSearchCeiling(s));
 }
 
 void SearchRoot(const BoundaryJob& s, const RootSettings& settings,

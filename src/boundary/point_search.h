@@ -12,6 +12,12 @@ namespace tumbledock::boundary {
 /// Distinct worst points (search coordinates) a point's inner searches are warm-started from.
 inline constexpr std::size_t kSpinWarmStarts = 3;
 
+/// The most simulations of one point: its root search (every spin an inner search) and its
+/// check, again for every correction.
+long PointSimulationCeiling(const BoundaryJob& study);
+/// The most simulations of one independent search (a check, or a verification case).
+long IndependentSearchCeiling(const BoundaryJob& study);
+
 /// Runs the root search of point `p` (its coordinates set) over `settings`, each inner search
 /// warm-started from the worst points of p's earlier spins and from `extra_warm`. Appends to
 /// p.evaluations and p.simulations; sets p.root.

@@ -71,6 +71,10 @@ struct FeasibilityOutcome {
   bool LowConfidence() const { return !low_confidence.empty(); }
 };
 
+/// Simulations Conclude makes at most: the recommended wheel's verification and the exact wheel
+/// re-simulated on the momentum's and the torque's cases.
+inline constexpr long kConclusionSimulations = 3;
+
 /// What the evidence says: the requirement table against the mission's capacities, the wheel
 /// (margin × the largest captured demand, verified by re-simulating the case that set it), the
 /// probability of success, the remedies (the exact wheel re-simulated), the verdict with, from

@@ -38,6 +38,15 @@ UncertainSet SetAtDesign(const UncertainSet& set, const std::vector<DesignVariab
   return s;
 }
 
+long DesignSimulationCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                             const DesignSpec& design, const WorstCaseSettings& inner) {
+  WorstCaseSettings s = inner;
+  s.optimiser.random_comparison = false;
+  const long searches = design.curve_points + design.outer_evaluations + 1;
+  return searches * WorstCaseCeiling(base, set, s, 1) +
+         2 * WorstCaseCeiling(base, set, CheckSettings(set, inner));
+}
+
 DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const UncertainSet& set,
                             const DesignSpec& design, const WorstCaseSettings& inner,
                             std::uint64_t seed, int threads, const Progress& progress) {

@@ -58,6 +58,12 @@ nlohmann::json DesignValuesJson(const std::vector<DesignVariable>& variables,
 UncertainSet SetAtDesign(const UncertainSet& set, const std::vector<DesignVariable>& variables,
                          const std::vector<double>& values);
 
+/// The most simulations OptimiseDesign makes: an inner search (warm-started from the previous
+/// one, no random comparison) per curve point, per outer evaluation and for the baseline, and the
+/// independent checks of the best design and of the baseline.
+long DesignSimulationCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                             const DesignSpec& design, const WorstCaseSettings& inner);
+
 /// `progress` receives every inner evaluation with detail.design = {name: value}.
 DesignResult OptimiseDesign(const scenario::SimulationSpec& base, const UncertainSet& set,
                             const DesignSpec& design, const WorstCaseSettings& inner,

@@ -102,6 +102,16 @@ std::vector<double> BestSoFar(const std::vector<Evaluation>& history, bool maxim
   return best;
 }
 
+long EvaluationCeiling(const OptimiserSettings& s, long warm_starts, long projections) {
+  const bool polish = s.local_algorithm != "none";
+  long search = warm_starts + s.screening + s.max_evaluations;
+  if (projections > 0) {
+    search += s.screening + s.local_starts * projections + (polish ? s.local_evaluations : 0);
+  }
+  if (polish) search += s.local_starts * s.local_evaluations;
+  return s.random_comparison ? 2 * search : search;
+}
+
 OptimiseResult Optimise(const Objective& objective, const Box& box, const OptimiseOptions& options,
                         const EvaluationObserver& observer) {
   using Clock = std::chrono::steady_clock;

@@ -111,6 +111,12 @@ struct OptimiseResult {
 OptimiseResult Optimise(const Objective& objective, const Box& box, const OptimiseOptions& options,
                         const EvaluationObserver& observer = {});
 
+/// The most objective evaluations Optimise makes with `settings`, `warm_starts` warm starts and
+/// `projections` projections, phase by phase (a phase may stop earlier, never later): the warm
+/// starts, the screening, its derived twin, the global budget, each polish start's derived
+/// points, the derived polish, the polishes; then the random comparison, as many again.
+long EvaluationCeiling(const OptimiserSettings& settings, long warm_starts, long projections);
+
 /// The algorithm names Optimise accepts (global, local).
 const std::vector<std::string>& GlobalAlgorithmNames();
 const std::vector<std::string>& LocalAlgorithmNames();

@@ -54,6 +54,11 @@ struct Run {
   /// The derived polish: each point NLopt asks for is mapped by this projection first (the
   /// history records the point evaluated).
   const OptimiseOptions::Projection* projection = nullptr;
+  /// An NLopt phase's evaluations at most (its maxeval; 0: none), enforced here because NLopt's
+  /// CRS2 checks maxeval only after a failed trial and so can overrun it (a 50-evaluation global
+  /// phase made 53): a budget is a promise the run estimate (app/run_estimate.h) relies on.
+  long budget = 0;
+  bool budget_spent = false;
 };
 
 /// Evaluates the objective at x_asked (mapped by run.projection, if any), applies the guards

@@ -28,6 +28,10 @@ std::string ResultText(nlopt::result r) {
 double NloptObjective(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;  // derivative-free algorithms only
   Run& run = *static_cast<Run*>(data);
+  if (run.budget > 0 && static_cast<long>(run.evaluations.size()) >= run.budget) {
+    run.budget_spent = true;
+    throw nlopt::forced_stop();
+  }
   try {
     const Evaluation e = EvaluateAt(run, std::vector<double>(x, x + n));
     if (run.stop_requested) throw nlopt::forced_stop();
@@ -108,12 +112,15 @@ Evaluation EvaluateAt(Run& run, const std::vector<double>& x_asked) {
 std::string RunNlopt(nlopt::opt& opt, Run& run, std::vector<double> x) {
   opt.set_max_objective(NloptObjective, &run);
   if (!run.options->maximise) opt.set_min_objective(NloptObjective, &run);
+  run.budget = opt.get_maxeval();
   double f = 0.0;
   std::string reason;
   try {
     reason = ResultText(opt.optimize(x, f));
   } catch (const nlopt::forced_stop&) {
-    reason = run.stop_requested ? "stopped by the objective: " + run.stop_message : "forced stop";
+    reason = run.stop_requested ? "stopped by the objective: " + run.stop_message
+             : run.budget_spent ? ResultText(nlopt::MAXEVAL_REACHED)
+                                : "forced stop";
   } catch (const nlopt::roundoff_limited&) {
     reason = "round-off limited";
   } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #include "search/sizing.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -25,6 +26,17 @@ sim::RunMetrics SimulateWithWheel(const scenario::SimulationSpec& base, const Un
   spec.plant.limits.wheel_momentum = wheel_momentum;
   spec.plant.limits.wheel_torque = wheel_torque;
   return scenario::RunCase(spec).metrics;
+}
+
+long SizingSimulationCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                             const SizingSpec& sizing, const WorstCaseSettings& settings) {
+  WorstCaseSettings row = settings;
+  row.optimiser.random_comparison = false;
+  // A row after the first starts from the previous row's worst point instead of the warm starts.
+  const long warm = std::max<long>(1, static_cast<long>(settings.warm_starts.size()));
+  row.warm_starts.clear();
+  const long rows = static_cast<long>(sizing.spin_max_deg_s.size());
+  return WorstCaseCeiling(base, set, settings) + 1 + rows * WorstCaseCeiling(base, set, row, warm);
 }
 
 SizingResult SizeWheel(const scenario::SimulationSpec& base, const UncertainSet& set,

@@ -44,6 +44,12 @@ struct SizingResult {
   double wall_time = 0.0;                   ///< [s]
 };
 
+/// The most simulations SizeWheel makes: the search, the recommended wheel's verification run,
+/// and a search per row of the spin table (warm-started from the previous row, no random
+/// comparison).
+long SizingSimulationCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                             const SizingSpec& sizing, const WorstCaseSettings& settings);
+
 SizingResult SizeWheel(const scenario::SimulationSpec& base, const UncertainSet& set,
                        const search::SizingSpec& sizing, const WorstCaseSettings& settings,
                        std::uint64_t seed, int threads, const Progress& progress = {});

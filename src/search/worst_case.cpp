@@ -250,6 +250,13 @@ WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const Uncert
   return r;
 }
 
+long WorstCaseCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                      const WorstCaseSettings& settings, long more_warm_starts) {
+  return EvaluationCeiling(settings.optimiser,
+                           static_cast<long>(settings.warm_starts.size()) + more_warm_starts,
+                           static_cast<long>(PrincipalSpinProjections(base, set).size()));
+}
+
 double RunawayObjective(double cap, double time_at_cap, double duration) {
   const double early = duration > 0.0 ? std::clamp(1.0 - time_at_cap / duration, 0.0, 1.0) : 0.0;
   return cap * (1.0 + early);

@@ -126,6 +126,11 @@ WorstCaseResult FindWorstCase(const scenario::SimulationSpec& base, const Uncert
                               const WorstCaseSettings& settings, std::uint64_t seed, int threads,
                               const Progress& progress = {});
 
+/// The most simulations FindWorstCase makes (search/optimiser.h EvaluationCeiling, with the
+/// settings' warm starts plus `more_warm_starts` and the set's principal-spin projections).
+long WorstCaseCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                      const WorstCaseSettings& settings, long more_warm_starts = 0);
+
 /// Objective of a runaway point: cap·(1 + (1 − t_cap/T)) for the time t_cap it reached the cap
 /// in a run of duration T [N·m·s] (see above).
 double RunawayObjective(double cap, double time_at_cap, double duration);

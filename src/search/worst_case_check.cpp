@@ -21,9 +21,7 @@ nlohmann::json WorstCaseCheck::ToJson() const {
           {"stop_reason", search.stop_reason}};
 }
 
-WorstCaseCheck CheckWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
-                              const WorstCaseSettings& settings, const WorstCaseResult& found,
-                              std::uint64_t seed, int threads) {
+WorstCaseSettings CheckSettings(const UncertainSet& set, const WorstCaseSettings& settings) {
   const long dims = set.Dimensions();
   WorstCaseSettings s = settings;
   s.warm_starts.clear();
@@ -34,8 +32,20 @@ WorstCaseCheck CheckWorstCase(const scenario::SimulationSpec& base, const Uncert
   s.optimiser.local_starts = kCheckPolishes;
   s.optimiser.local_evaluations = kCheckPolishEvaluationsPerCoordinate * dims;
   s.optimiser.random_comparison = false;
+  return s;
+}
+
+long CheckedWorstCaseCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                             const WorstCaseSettings& settings) {
+  return WorstCaseCeiling(base, set, settings) +
+         WorstCaseCeiling(base, set, CheckSettings(set, settings));
+}
+
+WorstCaseCheck CheckWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
+                              const WorstCaseSettings& settings, const WorstCaseResult& found,
+                              std::uint64_t seed, int threads) {
   WorstCaseCheck c;
-  c.search = FindWorstCase(base, set, s, seed ^ kCheckSeedSalt, threads);
+  c.search = FindWorstCase(base, set, CheckSettings(set, settings), seed ^ kCheckSeedSalt, threads);
   c.found_objective = found.search.value;
   c.counterexample = c.search.search.value > found.search.value;
   return c;

@@ -32,6 +32,13 @@ struct CheckedWorstCase {
   const WorstCaseResult& Reported() const { return check.counterexample ? check.search : found; }
 };
 
+/// The settings of the check of a search with `settings` over `set` (what CheckWorstCase runs).
+WorstCaseSettings CheckSettings(const UncertainSet& set, const WorstCaseSettings& settings);
+
+/// The most simulations of a search with `settings` and its check.
+long CheckedWorstCaseCeiling(const scenario::SimulationSpec& base, const UncertainSet& set,
+                             const WorstCaseSettings& settings);
+
 /// Runs the check of `found` (a FindWorstCase result over `set` with `settings`); seeded from
 /// `seed` through a stream of its own. Deterministic for any thread count.
 WorstCaseCheck CheckWorstCase(const scenario::SimulationSpec& base, const UncertainSet& set,
