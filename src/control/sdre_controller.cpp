@@ -211,6 +211,7 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
   step.care_relative_residual = care.relative_residual;
   step.care_iterations = care.iterations;
   step.care_max_closed_loop_real_part = care.max_closed_loop_real_part;
+  step.care_max_closed_loop_real_part_is_bound = care.max_closed_loop_real_part_is_bound;
 
   if (care.ok() && care.P.allFinite()) {
     step.gain.noalias() = R_inv_ * (B_design.transpose() * care.P);

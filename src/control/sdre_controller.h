@@ -39,6 +39,16 @@ enum class CouplingTreatment {
 };
 const char* ToString(CouplingTreatment treatment);
 
+/// The Riccati options of the SDRE loop: the defaults, except that the closed loop is proved
+/// Hurwitz by the CARE's Lyapunov identity (Q ≻ 0 makes it conclusive; the exact spectral
+/// abscissa only when it is not), which was 27 % of a warm solve. P, the status and so the run
+/// are the same; ControlStep::care_max_closed_loop_real_part is then an upper bound.
+inline riccati::CareOptions SdreCareOptions() {
+  riccati::CareOptions options;
+  options.closed_loop_check = riccati::ClosedLoopCheck::kLyapunovCertificate;
+  return options;
+}
+
 struct SdreSettings {
   Matrix12d Q = DefaultStateWeight();
   Matrix6d R = DefaultControlWeight();    ///< diag(R̃·I3, R_F·I3) by default (sdre_weights.h)
@@ -60,7 +70,7 @@ struct SdreSettings {
   /// (control/command_limits.h). false: the command ignores the limits and the actuators clip it
   /// per axis (the runner does), which turns its direction.
   bool scale_into_limits = true;
-  riccati::CareOptions care;
+  riccati::CareOptions care = SdreCareOptions();
 };
 
 /// Default settings for a believed plant: default weights, d̂ = the model's misalignment
@@ -75,7 +85,9 @@ struct ControlStep {
   bool care_fell_back = false;
   double care_relative_residual = 0.0;
   int care_iterations = 0;
-  double care_max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·K) of this solve [1/s]
+  double care_max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·K) of this solve [1/s],
+                                                ///< or an upper bound of it (next flag)
+  bool care_max_closed_loop_real_part_is_bound = false;  ///< see riccati::CareResult
   Vector6d u = Vector6d::Zero();      ///< [τ' (N·m, C), F_O (N, O)] actually commanded
   Vector6d u_ff = Vector6d::Zero();   ///< its feedforward part (zero without feedforward),
                                       ///< at t + T/2 when hold_period > 0

@@ -161,6 +161,8 @@ CareResult<N> SolveCare(const Eigen::Matrix<double, N, N>& A, const Eigen::Matri
       result.normalized_residual = residuals.normalized;
       result.max_closed_loop_real_part =
           std::max(first.max_closed_loop_real_part, second.max_closed_loop_real_part);
+      result.max_closed_loop_real_part_is_bound =
+          first.max_closed_loop_real_part_is_bound || second.max_closed_loop_real_part_is_bound;
       result.status = worse.status;
       result.detail = worse.detail;
       if (result.status == CareStatus::kSuccess &&

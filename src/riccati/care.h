@@ -39,7 +39,8 @@
 ///    solved as two independent CAREs (recursively), P = diag(P1, P2); a guess is split too.
 /// Diagnostics for every solve: relative residual (see CareOptions::residual_tolerance) and
 /// max Re λ(A − G·P) of the returned P (eigenvalues-only Hessenberg QR of the n×n closed
-/// loop, spectral_abscissa.h).
+/// loop, spectral_abscissa.h), or, with ClosedLoopCheck::kLyapunovCertificate, a Lyapunov
+/// proof that A − G·P is Hurwitz and a bound of that maximum (hurwitz_certificate.h).
 /// Thread safety: all functions are reentrant (no static state).
 #include <Eigen/Dense>
 
@@ -59,6 +60,18 @@ enum class CareMethod {
   kDoubling,    ///< structure-preserving doubling algorithm (SDA), fixed-size Eigen
   kBlockSplit,  ///< block-diagonal problem split into independent smaller CAREs
   kWarmStart,   ///< simplified Newton–Kleinman from a guess (the previous step's P)
+};
+
+/// How FinishCare establishes that the closed loop A − G·P is Hurwitz (every method's last check).
+enum class ClosedLoopCheck {
+  /// The exact spectral abscissa max Re λ (eigenvalues-only QR, spectral_abscissa.h); reported.
+  kSpectralAbscissa,
+  /// The CARE's own Lyapunov identity (A − GP)ᵀP + P(A − GP) = −(Q + PGP − R(P)): P ≻ 0 and
+  /// that right-hand side ≻ 0 prove the closed loop Hurwitz (hurwitz_certificate.h, rounding
+  /// accounted for) at ≈ 1/5 of the cost; only when that is inconclusive (e.g. Q singular) the
+  /// exact abscissa. The same accept/reject decisions for every P that is not at the rounding
+  /// edge of stability, but max_closed_loop_real_part is then an upper bound (see CareResult).
+  kLyapunovCertificate,
 };
 
 /// Largest n for which a guess is used: the Lyapunov operator on symmetric n×n matrices is
@@ -106,6 +119,8 @@ struct CareOptions {
   /// (A − GP)ᵀ·ΔP + ΔP·(A − GP) = −R(P) by LAPACK dgees + dtrsyl; a step is kept only if it
   /// lowers the residual.
   int schur_refinement_steps = 1;
+  /// How the closed loop is checked (and what max_closed_loop_real_part reports).
+  ClosedLoopCheck closed_loop_check = ClosedLoopCheck::kSpectralAbscissa;
 };
 
 /// Frobenius norms of the CARE's terms at the returned P: R(P) = AᵀP + PA − PGP + Q. Both
@@ -131,7 +146,11 @@ struct CareResult {
   /// failed before the one that produced P (0: Schur only).
   int iterations = 0;
   bool warm_start_rejected = false;  ///< a guess was given but did not converge (any part)
-  double max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·R⁻¹·Bᵀ·P) [1/s]
+  double max_closed_loop_real_part = 0.0;  ///< max Re λ(A − B·R⁻¹·Bᵀ·P) [1/s], or an upper
+                                           ///< bound of it when the next flag is set
+  /// max_closed_loop_real_part is the Lyapunov certificate's bound −λ_min(M)/(2λ_max(P)) ≥ the
+  /// exact value (ClosedLoopCheck::kLyapunovCertificate; for a split problem: in either half).
+  bool max_closed_loop_real_part_is_bound = false;
   double doubling_shift = 0.0;             ///< γ used by the doubling method (0 otherwise) [1/s]
   const char* detail = "";                 ///< why it stopped or failed (static string)
   bool ok() const { return status == CareStatus::kSuccess; }

@@ -14,6 +14,7 @@
 #include <lapacke.h>
 
 #include "riccati/care.h"
+#include "riccati/hurwitz_certificate.h"
 #include "riccati/spectral_abscissa.h"
 
 namespace tumbledock::riccati::internal {
@@ -258,7 +259,15 @@ void FinishCare(const CareTermNorms& term_norms, const MatN<N>& A_closed,
   const Residuals r = ResidualsFromNorms(result.term_norms);
   result.relative_residual = r.relative;
   result.normalized_residual = r.normalized;
-  result.max_closed_loop_real_part = MaxRealEigenvalue<N>(A_closed);
+  result.max_closed_loop_real_part_is_bound = false;
+  if (options.closed_loop_check == ClosedLoopCheck::kLyapunovCertificate) {
+    const HurwitzCertificate certificate = CertifyHurwitz<N>(A_closed, result.P);
+    result.max_closed_loop_real_part_is_bound = certificate.certified;
+    result.max_closed_loop_real_part = certificate.max_real_part_bound;
+  }
+  if (!result.max_closed_loop_real_part_is_bound) {
+    result.max_closed_loop_real_part = MaxRealEigenvalue<N>(A_closed);
+  }
   if (!result.P.allFinite() || !std::isfinite(result.relative_residual)) {
     result.status = CareStatus::kNotConverged;
     result.detail = "non-finite solution";

@@ -24,3 +24,6 @@ tumbledock_add_test(riccati_care_kernels_test
 tumbledock_add_test(riccati_care_warm_start_test
   SOURCES care_warm_start_test.cpp
   DEPS tumbledock::riccati tumbledock_riccati_test_support)
+tumbledock_add_test(riccati_hurwitz_certificate_test
+  SOURCES hurwitz_certificate_test.cpp
+  DEPS tumbledock::riccati tumbledock_riccati_test_support)
