@@ -60,12 +60,7 @@ class SymmetricLyapunovOperator {
                 x[static_cast<std::size_t>(pivots_[static_cast<std::size_t>(k)])]);
     }
     const double* lu = lu_.data();
-    for (int k = 1; k < kUnknowns; ++k) {  // L (unit lower) forward substitution
-      const double* row = lu + k * kUnknowns;
-      double sum = 0.0;
-      for (int j = 0; j < k; ++j) sum += row[j] * x[static_cast<std::size_t>(j)];
-      x[static_cast<std::size_t>(k)] -= sum;
-    }
+    ForwardSubstitute(lu, x.data());
     for (int k = kUnknowns - 1; k >= 0; --k) {  // U back substitution
       const double* row = lu + k * kUnknowns;
       double sum = 0.0;
@@ -88,6 +83,46 @@ class SymmetricLyapunovOperator {
   /// Index of entry (i, j) = (j, i) in vech order (column by column, upper triangle).
   static constexpr int Vech(int i, int j) {
     return i <= j ? j * (j + 1) / 2 + i : i * (i + 1) / 2 + j;
+  }
+
+  /// x ← L⁻¹·x, L the unit lower factor: x_k −= Σ_{j<k} l_kj·x_j, each sum accumulated from 0 in
+  /// increasing j. Four rows at a time: their sums over j < k (the unknowns already final) are
+  /// four independent chains instead of one (the solve was bound by the latency of one chain of
+  /// additions), then each row adds the terms of the rows above it in the group, still in
+  /// increasing j: every sum is the same sequence of roundings as row by row, bit for bit.
+  static void ForwardSubstitute(const double* lu, double* x) {
+    // Row 0 has nothing to subtract; rows 1 .. kGrouped − 1 go in groups of four.
+    constexpr int kGrouped = 1 + (kUnknowns - 1) / 4 * 4;
+    for (int k = 1; k < kGrouped; k += 4) {
+      const double* r0 = lu + k * kUnknowns;
+      const double* r1 = r0 + kUnknowns;
+      const double* r2 = r1 + kUnknowns;
+      const double* r3 = r2 + kUnknowns;
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+      for (int j = 0; j < k; ++j) {
+        const double xj = x[j];
+        s0 += r0[j] * xj;
+        s1 += r1[j] * xj;
+        s2 += r2[j] * xj;
+        s3 += r3[j] * xj;
+      }
+      x[k] -= s0;
+      s1 += r1[k] * x[k];
+      s2 += r2[k] * x[k];
+      s3 += r3[k] * x[k];
+      x[k + 1] -= s1;
+      s2 += r2[k + 1] * x[k + 1];
+      s3 += r3[k + 1] * x[k + 1];
+      x[k + 2] -= s2;
+      s3 += r3[k + 2] * x[k + 2];
+      x[k + 3] -= s3;
+    }
+    for (int k = kGrouped; k < kUnknowns; ++k) {
+      const double* row = lu + k * kUnknowns;
+      double sum = 0.0;
+      for (int j = 0; j < k; ++j) sum += row[j] * x[j];
+      x[k] -= sum;
+    }
   }
 
   /// In-place LU with partial pivoting, row-major so that each row update is one contiguous
@@ -113,13 +148,17 @@ class SymmetricLyapunovOperator {
       min_pivot = std::min(min_pivot, best);
       max_pivot = std::max(max_pivot, best);
       if (p != k) lu_.row(k).swap(lu_.row(p));
-      const int tail = kUnknowns - 1 - k;
       const double inverse_pivot = 1.0 / lu_(k, k);
       inverse_diagonal_[static_cast<std::size_t>(k)] = inverse_pivot;
+      // Plain loops over distinct rows (restrict: no alias check): Eigen's dynamic-length
+      // tail segments paid alignment peeling per row for ≤ 20 entries. Same operations.
+      const double* __restrict pivot_row = lu_.data() + k * kUnknowns;
       for (int i = k + 1; i < kUnknowns; ++i) {
-        const double l = lu_(i, k) * inverse_pivot;
-        lu_(i, k) = l;
-        if (l != 0.0) lu_.row(i).tail(tail) -= l * lu_.row(k).tail(tail);
+        double* __restrict row = lu_.data() + i * kUnknowns;
+        const double l = row[k] * inverse_pivot;
+        row[k] = l;
+        if (l == 0.0) continue;
+        for (int j = k + 1; j < kUnknowns; ++j) row[j] -= l * pivot_row[j];
       }
     }
     pivot_ratio_ = min_pivot / max_pivot;
