@@ -1,6 +1,9 @@
 #include "dynamics/kepler_orbit.h"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -38,6 +41,7 @@ KeplerOrbit::KeplerOrbit(const OrbitElements& elements) : elements_(elements) {
   TUMBLEDOCK_CHECK(elements.mu > 0.0, "mu = " + std::to_string(elements.mu));
   const double a = elements.semi_major_axis;
   const double e = elements.eccentricity;
+  R_IP_ = PerifocalToInertial(elements_);
   mean_motion_ = std::sqrt(elements.mu / (a * a * a));
   double turns = 0.0;
   const double nu0 = ReduceAngle(elements.true_anomaly_at_epoch, &turns);
@@ -91,7 +95,47 @@ void KeplerOrbit::ElementsToCartesian(const OrbitElements& el, double true_anoma
   *v_I = R_IP * Vector3d(-vscale * sn, vscale * (e + cn), 0.0);
 }
 
+namespace {
+
+// The calling thread's last orbit states (KeplerOrbit::StateAt), keyed by the elements and t
+// compared bit for bit, replaced round robin. A closed-loop control step asks ≈ 12 times for
+// 5 distinct instants (the plant's and the controller's RK4 stages, kinematics, docking
+// points); the state is a pure function of (elements, t), so a remembered one is the same bit
+// for bit. Thread-local: StateAt stays reentrant, without locks.
+constexpr int kRememberedStates = 4;
+struct RememberedOrbitState {
+  OrbitElements elements;
+  double t = 0.0;
+  bool valid = false;
+  OrbitState state;
+};
+struct RememberedOrbitStates {
+  std::array<RememberedOrbitState, kRememberedStates> entries;
+  int next = 0;
+};
+thread_local RememberedOrbitStates remembered_orbit_states;
+
+static_assert(sizeof(OrbitElements) == 7 * sizeof(double), "no padding: compared by memcmp");
+bool SameBits(const OrbitElements& a, const OrbitElements& b) {
+  return std::memcmp(&a, &b, sizeof(OrbitElements)) == 0;
+}
+
+}  // namespace
+
 OrbitState KeplerOrbit::StateAt(double t) const {
+  RememberedOrbitStates& memo = remembered_orbit_states;
+  for (const RememberedOrbitState& entry : memo.entries) {
+    if (entry.valid && std::memcmp(&entry.t, &t, sizeof(double)) == 0 &&
+        SameBits(entry.elements, elements_)) {
+      return entry.state;
+    }
+  }
+  RememberedOrbitState& slot = memo.entries[static_cast<std::size_t>(memo.next)];
+  memo.next = (memo.next + 1) % kRememberedStates;
+  slot.elements = elements_;
+  slot.t = t;
+  slot.valid = false;  // until filled below
+
   const double e = elements_.eccentricity;
   const double a = elements_.semi_major_axis;
   const double mu = elements_.mu;
@@ -110,7 +154,7 @@ OrbitState KeplerOrbit::StateAt(double t) const {
   s.anomaly_rate = h / (s.radius * s.radius);
   s.anomaly_acceleration = -2.0 * h * s.radius_rate / (s.radius * s.radius * s.radius);
 
-  const Matrix3d R_IP = PerifocalToInertial(elements_);
+  const Matrix3d& R_IP = R_IP_;
   // O axes in I: x = r̂, y = ĥ × r̂ (in-plane, along the motion), z = ĥ.
   const Vector3d x_I = R_IP * Vector3d(cn, sn, 0.0);
   const Vector3d y_I = R_IP * Vector3d(-sn, cn, 0.0);
@@ -121,6 +165,8 @@ OrbitState KeplerOrbit::StateAt(double t) const {
   s.r_I = s.radius * x_I;
   const double vscale = std::sqrt(mu / p);
   s.v_I = R_IP * Vector3d(-vscale * sn, vscale * (e + cn), 0.0);
+  slot.state = s;
+  slot.valid = true;
   return s;
 }
 

@@ -64,6 +64,9 @@ class KeplerOrbit {
 
  private:
   OrbitElements elements_;
+  /// PerifocalToInertial(elements_), constant: formed once, not at every StateAt (its six
+  /// sin/cos were a third of an orbit evaluation's libm calls; the same values bit for bit).
+  Matrix3d R_IP_ = Matrix3d::Identity();
   double mean_motion_ = 0.0;
   double mean_anomaly_at_epoch_ = 0.0;
 };
