@@ -58,6 +58,7 @@ struct SdreInstance {
 struct NominalSet {
   Eigen::Matrix<double, 12, 12> Q;
   Eigen::Matrix<double, 6, 6> R;
+  riccati::CareOptions care;        ///< the controller's (closed loop by Lyapunov certificate)
   std::vector<SdreInstance> steps;  ///< every control step after the first
 };
 
@@ -72,6 +73,7 @@ const NominalSet& NominalInstances() {
     NominalSet v;
     v.Q = controller.settings().Q;
     v.R = controller.settings().R;
+    v.care = controller.settings().care;
     Eigen::Matrix<double, 12, 12> P_1;  // P_{k−1}
     Eigen::Matrix<double, 12, 12> P_2;  // P_{k−2}
     int solved = 0;
@@ -95,9 +97,13 @@ const NominalSet& NominalInstances() {
 }
 
 /// SolveCare on every step of the nominal run, cold (`warm` false) or from the previous step's
-/// P as the controller does.
-void SolveNominalInstances(benchmark::State& state, bool warm) {
+/// P as the controller does; with the controller's options, or (`exact_abscissa`) with the
+/// library defaults, which compute the exact closed-loop spectral abscissa instead of the
+/// Lyapunov certificate (the solver as it was before issue 19's certificate).
+void SolveNominalInstances(benchmark::State& state, bool warm, bool exact_abscissa = false) {
   const NominalSet& set = NominalInstances();
+  const riccati::CareOptions options = exact_abscissa ? riccati::CareOptions{} : set.care;
+  int certified = 0;
   std::size_t i = 0;
   int failures = 0;
   int split = 0;
@@ -106,7 +112,8 @@ void SolveNominalInstances(benchmark::State& state, bool warm) {
   for (auto _ : state) {
     const SdreInstance& c = set.steps[i];
     const riccati::CareResult<12> r = riccati::SolveCare<12, 6>(
-        c.A, c.B, set.Q, set.R, {}, warm ? &c.P_guess : nullptr);
+        c.A, c.B, set.Q, set.R, options, warm ? &c.P_guess : nullptr);
+    certified += r.max_closed_loop_real_part_is_bound ? 1 : 0;
     benchmark::DoNotOptimize(r.P.data());
     failures += r.ok() ? 0 : 1;
     rejected += r.warm_start_rejected ? 1 : 0;
@@ -119,6 +126,8 @@ void SolveNominalInstances(benchmark::State& state, bool warm) {
   state.counters["block_split_fraction"] =
       benchmark::Counter(split, benchmark::Counter::kAvgIterations);
   state.counters["instances"] = static_cast<double>(set.steps.size());
+  state.counters["certified_fraction"] =
+      benchmark::Counter(certified, benchmark::Counter::kAvgIterations);
   // Doubling iterations or warm-start steps per solve, both halves of the split together.
   state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
@@ -130,6 +139,11 @@ void BM_SolveCareWarmNominalInstances(benchmark::State& state) {
   SolveNominalInstances(state, true);
 }
 BENCHMARK(BM_SolveCareWarmNominalInstances);
+
+void BM_SolveCareWarmNominalInstancesExactAbscissa(benchmark::State& state) {
+  SolveNominalInstances(state, true, /*exact_abscissa=*/true);
+}
+BENCHMARK(BM_SolveCareWarmNominalInstancesExactAbscissa);
 
 void BM_Sb02mdNominalInstances(benchmark::State& state) {
   const NominalSet& set = NominalInstances();
