@@ -31,11 +31,12 @@ namespace tumbledock::riccati::internal {
 /// Safety factor on the rounding bounds above (they are already worst-case).
 inline constexpr double kCertificateMarginFactor = 2.0;
 
-/// Cholesky X − shift·I = L·Lᵀ (lower triangle of X read) in place into L; false when a pivot
-/// is not positive and finite (X − shift·I not numerically positive definite).
+/// Cholesky X − shift·I = L·Lᵀ (lower triangle of X read) into L, and 1/L(j,j) into
+/// inverse_diagonal; false when a pivot is not positive and finite (X − shift·I not
+/// numerically positive definite).
 template <int N>
 bool ShiftedCholesky(const Eigen::Matrix<double, N, N>& X, double shift,
-                     Eigen::Matrix<double, N, N>& L) {
+                     Eigen::Matrix<double, N, N>& L, std::array<double, N>& inverse_diagonal) {
   for (int j = 0; j < N; ++j) {
     double d = X(j, j) - shift;
     for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
@@ -43,6 +44,7 @@ bool ShiftedCholesky(const Eigen::Matrix<double, N, N>& X, double shift,
     const double l_jj = std::sqrt(d);
     L(j, j) = l_jj;
     const double inverse = 1.0 / l_jj;
+    inverse_diagonal[static_cast<std::size_t>(j)] = inverse;
     for (int i = j + 1; i < N; ++i) {
       double s = X(i, j);
       for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
@@ -52,17 +54,18 @@ bool ShiftedCholesky(const Eigen::Matrix<double, N, N>& X, double shift,
   return true;
 }
 
-/// ‖L⁻¹‖_F² of a lower-triangular L with positive diagonal (forward substitution column by
-/// column): 1/‖L⁻¹‖_F² ≤ λ_min(L·Lᵀ).
+/// ‖L⁻¹‖_F² of a lower-triangular L with positive diagonal, given 1/L(j,j) (forward
+/// substitution column by column): 1/‖L⁻¹‖_F² ≤ λ_min(L·Lᵀ).
 template <int N>
-double InverseFrobeniusNormSquared(const Eigen::Matrix<double, N, N>& L) {
+double InverseFrobeniusNormSquared(const Eigen::Matrix<double, N, N>& L,
+                                   const std::array<double, N>& inverse_diagonal) {
   double sum = 0.0;
   std::array<double, N> x{};
   for (int c = 0; c < N; ++c) {  // x = L⁻¹·e_c, zero above c
     for (int i = c; i < N; ++i) {
       double s = i == c ? 1.0 : 0.0;
       for (int k = c; k < i; ++k) s -= L(i, k) * x[static_cast<std::size_t>(k)];
-      x[static_cast<std::size_t>(i)] = s / L(i, i);
+      x[static_cast<std::size_t>(i)] = s * inverse_diagonal[static_cast<std::size_t>(i)];
       sum += x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
     }
   }
@@ -91,8 +94,9 @@ HurwitzCertificate CertifyHurwitz(const Eigen::Matrix<double, N, N>& A,
   if (!(p_norm > 0.0) || !std::isfinite(p_norm) || !std::isfinite(a_norm)) return certificate;
 
   Mat L;
+  std::array<double, N> inverse_diagonal{};
   const double p_shift = kCertificateMarginFactor * kGamma * std::abs(P.trace());
-  if (!ShiftedCholesky<N>(P, p_shift, L)) return certificate;
+  if (!ShiftedCholesky<N>(P, p_shift, L, inverse_diagonal)) return certificate;
 
   Mat PA;
   PA.noalias() = P.lazyProduct(A);
@@ -100,10 +104,11 @@ HurwitzCertificate CertifyHurwitz(const Eigen::Matrix<double, N, N>& A,
   // Product rounding of M̂ plus the Cholesky backward error on M̂ (its trace bounds ‖L‖_F²).
   const double m_shift =
       kCertificateMarginFactor * (2.0 * kGamma * p_norm * a_norm + kGamma * std::abs(M.trace()));
-  if (!ShiftedCholesky<N>(M, m_shift, L)) return certificate;
+  if (!ShiftedCholesky<N>(M, m_shift, L, inverse_diagonal)) return certificate;
 
   certificate.certified = true;
-  certificate.max_real_part_bound = -0.5 / (InverseFrobeniusNormSquared<N>(L) * p_norm);
+  certificate.max_real_part_bound =
+      -0.5 / (InverseFrobeniusNormSquared<N>(L, inverse_diagonal) * p_norm);
   return certificate;
 }
 
