@@ -214,7 +214,11 @@ ControlStep SdreController::Compute(double t, const dynamics::PlantState& state,
   step.care_max_closed_loop_real_part_is_bound = care.max_closed_loop_real_part_is_bound;
 
   if (care.ok() && care.P.allFinite()) {
-    step.gain.noalias() = R_inv_ * (B_design.transpose() * care.P);
+    // Coefficient-based products (each entry summed in k order, as GEMM's kernel does): Eigen's
+    // GEMM path packs its operands, which cost more than these 6×12 products (3 % of a run).
+    Matrix6x12d BtP;
+    BtP.noalias() = B_design.transpose().lazyProduct(care.P);
+    step.gain.noalias() = R_inv_.lazyProduct(BtP);
     step.gain_valid = step.gain.allFinite();
     step.P = care.P;
     step.P_valid = true;
