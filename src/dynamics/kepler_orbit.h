@@ -37,6 +37,8 @@ class KeplerOrbit {
   explicit KeplerOrbit(const OrbitElements& elements);
 
   /// State at time t [s] after epoch: Kepler's equation solved to machine precision.
+  /// The calling thread's last 4 (elements, t) → state are remembered (thread-local, so still
+  /// reentrant): a control step asks ≈ 12 times for 5 instants; the same bits either way.
   OrbitState StateAt(double t) const;
 
   double period() const;       ///< [s]

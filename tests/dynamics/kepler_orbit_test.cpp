@@ -204,5 +204,37 @@ TEST(KeplerOrbit, EpochTrueAnomalyIsReproduced) {
   EXPECT_LT((s1.r_I - r).norm(), 1e-12 * r.norm());
 }
 
+// StateAt remembers the thread's last states by (elements, t): a remembered state must be the
+// state of that orbit at that time, bit for bit, also when orbits that differ only in one element
+// ask for the same instants in turn and more instants than it remembers are asked for.
+// (The eccentricities differ by 1e-9 so that the two orbits' states differ at every t.)
+TEST(KeplerOrbit, RememberedStatesAreThoseOfTheAskingOrbit) {
+  const OrbitElements base = test_support::NominalOrbit();
+  OrbitElements other = base;
+  other.eccentricity = base.eccentricity + 1e-9;
+  const KeplerOrbit a(base);
+  const KeplerOrbit b(other);
+  const double times[] = {0.0, 0.025, 0.05, 0.1, 0.05, 0.0, 1e4, 0.025};
+  // The reference: each state computed right after evicting every remembered one.
+  const auto fresh = [](const KeplerOrbit& orbit, double t) {
+    const KeplerOrbit evict(test_support::NominalOrbit());
+    for (int i = 0; i < 8; ++i) evict.StateAt(-1.0 - i);
+    return orbit.StateAt(t);
+  };
+  const auto same = [](const OrbitState& x, const OrbitState& y) {
+    return x.r_I == y.r_I && x.v_I == y.v_I && x.R_OI == y.R_OI && x.radius == y.radius &&
+           x.radius_rate == y.radius_rate && x.true_anomaly == y.true_anomaly &&
+           x.anomaly_rate == y.anomaly_rate && x.anomaly_acceleration == y.anomaly_acceleration;
+  };
+  for (const double t : times) {
+    const OrbitState from_a = a.StateAt(t);
+    const OrbitState from_b = b.StateAt(t);
+    EXPECT_TRUE(same(from_a, a.StateAt(t))) << "t = " << t;
+    EXPECT_TRUE(same(from_a, fresh(a, t))) << "t = " << t;
+    EXPECT_TRUE(same(from_b, fresh(b, t))) << "t = " << t;
+    EXPECT_FALSE(same(from_a, from_b)) << "t = " << t;
+  }
+}
+
 }  // namespace
 }  // namespace tumbledock::dynamics
