@@ -37,6 +37,8 @@ class KeplerOrbit {
   explicit KeplerOrbit(const OrbitElements& elements);
 
   /// State at time t [s] after epoch: Kepler's equation solved to machine precision.
+  /// The calling thread's last 4 (elements, t) → state are remembered (thread-local, so still
+  /// reentrant): a control step asks ≈ 12 times for 5 instants; the same bits either way.
   OrbitState StateAt(double t) const;
 
   double period() const;       ///< [s]
@@ -64,6 +66,9 @@ class KeplerOrbit {
 
  private:
   OrbitElements elements_;
+  /// PerifocalToInertial(elements_), constant: formed once, not at every StateAt (its six
+  /// sin/cos were a third of an orbit evaluation's libm calls; the same values bit for bit).
+  Matrix3d R_IP_ = Matrix3d::Identity();
   double mean_motion_ = 0.0;
   double mean_anomaly_at_epoch_ = 0.0;
 };
