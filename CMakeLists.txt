@@ -33,10 +33,13 @@ set(TUMBLEDOCK_LAYERS
   core math riccati dynamics control sim
   scenario engine
   analysis search boundary feasibility
-  schema study report app cli)
+  schema study report tabular app cli)
 foreach(layer IN LISTS TUMBLEDOCK_LAYERS)
   add_subdirectory(src/${layer})
 endforeach()
+
+# The Python package (python/: pybind11), when pybind11, Python's headers and numpy are found.
+add_subdirectory(python)
 
 # The fuzz harnesses' entry functions (and, with TUMBLEDOCK_FUZZ, the harnesses and their ctest).
 if(TUMBLEDOCK_BUILD_TESTS OR TUMBLEDOCK_FUZZ)

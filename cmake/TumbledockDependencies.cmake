@@ -19,6 +19,15 @@ option(TUMBLEDOCK_MPI "Build the MPI backend of the evaluation engine" ${MPI_CXX
 if(TUMBLEDOCK_MPI)
   find_package(MPI COMPONENTS CXX REQUIRED)
 endif()
+# The HDF5 export (tabular/, libhdf5-dev): on when HDF5's C library is found; without it the
+# export writes CSV only and says so.
+find_package(HDF5 COMPONENTS C QUIET)
+option(TUMBLEDOCK_HDF5 "Build the HDF5 export (tumbledock export --format hdf5)" ${HDF5_FOUND})
+if(TUMBLEDOCK_HDF5)
+  find_package(HDF5 COMPONENTS C REQUIRED)
+else()
+  message(STATUS "HDF5 not found (libhdf5-dev): tumbledock export writes CSV only")
+endif()
 if(TUMBLEDOCK_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
   include(GoogleTest)

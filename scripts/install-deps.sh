@@ -13,6 +13,9 @@ packages=(
   libslicot-dev librandom123-dev libboost-dev libopenturns-dev
   libopenmpi-dev openmpi-bin
   gnuplot-nox python3 python3-jsonschema
+  # The Python module (python/), its tests and example (docs/python.md) and the HDF5 export.
+  pybind11-dev python3-dev python3-numpy python3-pytest libhdf5-dev python3-h5py
+  python3-scipy python3-matplotlib
 )
 # Only the tests need these: --with-browser a browser for the HTML report check; --with-fuzz
 # for the fuzz job (scripts/fuzz.sh) clang with libFuzzer and its sanitizer runtimes

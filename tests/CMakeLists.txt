@@ -19,6 +19,8 @@ add_subdirectory(app)
 add_subdirectory(reports)
 add_subdirectory(architecture)
 add_subdirectory(fuzz)
+add_subdirectory(tabular)
+add_subdirectory(python)
 
 # The installed package used by a standalone project (tests/consumer): install into a scratch
 # prefix, configure, build and run the consumer. Runs after the build, like every test here.

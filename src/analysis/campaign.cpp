@@ -175,6 +175,28 @@ CaseRecord MakeRecord(const CaseParameters& p, const CaseOutcome& o) {
   return r;
 }
 
+CaseRecord EvaluateCase(const CaseParameters& parameters, const CaseFunction& run_case) {
+  try {
+    return MakeRecord(parameters, run_case(parameters));
+  } catch (const std::exception& e) {
+    return MakeErrorRecord(parameters, e.what());
+  } catch (...) {
+    return MakeErrorRecord(parameters, "unknown exception");
+  }
+}
+
+std::vector<CaseRecord> EvaluateCases(const std::vector<CaseParameters>& cases,
+                                      const CaseFunction& run_case, int threads) {
+  std::vector<CaseRecord> records(cases.size());
+  engine::BatchOptions batch;
+  batch.threads = threads;
+  engine::RunBatch(static_cast<long>(cases.size()), [&](long i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    records[k] = EvaluateCase(cases[k], run_case);
+  }, batch);
+  return records;
+}
+
 CaseRecord MakeErrorRecord(const CaseParameters& p, const std::string& message) {
   CaseRecord r;
   r.index = p.index;
@@ -331,12 +353,14 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
     CaseRecord& record = finished[static_cast<std::size_t>(k)];
     try {
       parameters = sampler.Case(parameters.index);
-      record = MakeRecord(parameters, run_case(parameters));
     } catch (const std::exception& e) {
       record = MakeErrorRecord(parameters, e.what());
+      return;
     } catch (...) {
       record = MakeErrorRecord(parameters, "unknown exception");
+      return;
     }
+    record = EvaluateCase(parameters, run_case);
   }, batch);
   if (journal_error) std::rethrow_exception(journal_error);
 

@@ -67,6 +67,14 @@ struct CaseRecord {
 CaseRecord MakeRecord(const CaseParameters& parameters, const CaseOutcome& outcome);
 /// The record of a case whose function threw.
 CaseRecord MakeErrorRecord(const CaseParameters& parameters, const std::string& message);
+/// The record of one case: `run_case`'s outcome, or an error record with what it threw (never
+/// throws: a failing case is data). What every campaign case and EvaluateCases run.
+CaseRecord EvaluateCase(const CaseParameters& parameters, const CaseFunction& run_case);
+/// The records of given cases (any parameter values: a user's optimiser or surrogate, the
+/// Python module's evaluate) as one batch on the engine: records[i] is cases[i]'s, identical for
+/// any thread count. No journal is written.
+std::vector<CaseRecord> EvaluateCases(const std::vector<CaseParameters>& cases,
+                                      const CaseFunction& run_case, int threads);
 /// Parses a journal line; nullopt when it is torn or not a record.
 std::optional<CaseRecord> ParseRecord(const std::string& line);
 

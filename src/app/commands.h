@@ -3,6 +3,7 @@
 /// 0 success, 2 invalid input (ConfigError), 1 anything else.
 #include <string>
 
+#include "engine/progress.h"
 #include "study/study.h"
 
 namespace tumbledock::app {
@@ -22,6 +23,8 @@ struct RunOptions {
   bool resume = false;  ///< campaigns: run only the cases missing from DIR/cases.jsonl
   bool force = false;   ///< write into a non-empty folder that is not a tumbledock output
   long stop_after = -1; ///< campaigns, testing aid: stop after this many new cases (−1: all)
+  /// Replaces the terminal's progress printer when set (the Python module's callback).
+  engine::ProgressObserver progress;
 };
 
 struct RerunOptions {
@@ -51,6 +54,17 @@ int Validate(const std::string& study_path, bool print_resolved);
 /// Regenerates DIR/report.html from DIR/report.json (src/report/html_report.h); exit 2 when the
 /// folder has no report.json or an invalid one.
 int Report(const std::string& directory, bool quiet);
+
+struct ExportOptions {
+  std::string directory;      ///< a run's output folder (holds cases.jsonl or evaluations.jsonl)
+  std::string format = "hdf5";  ///< "hdf5" or "csv" (tabular/table_export.h)
+  std::string out;            ///< "" → DIR/cases.h5 (or evaluations.csv, ...)
+  bool quiet = false;
+};
+
+/// Writes the folder's table of cases or evaluations as one HDF5 or CSV file
+/// (tabular/table_export.h); exit 2 for a folder without one or an unknown format.
+int Export(const ExportOptions& options);
 
 /// Writes DIR/report.html from the report.json a run just wrote (every run does).
 void WriteHumanReport(const std::string& dir, bool quiet);

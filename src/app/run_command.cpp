@@ -135,7 +135,7 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
   context.label = s.name;
   context.threads = kind.threaded ? ThreadCount(options.threads) : 1;
   context.quiet = options.quiet;
-  context.progress = ProgressPrinter(s.name, options.quiet);
+  context.progress = options.progress ? options.progress : ProgressPrinter(s.name, options.quiet);
   context.resume = options.resume;
   context.stop_after = options.stop_after;
   context.study_text = s.resolved.dump();

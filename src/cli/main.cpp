@@ -107,6 +107,19 @@ int main(int argc, char** argv) {
   report_cmd->add_option("dir", report_dir, "A run's output folder (holds report.json)")->required();
   report_cmd->add_flag("--quiet", report_quiet, "No progress output");
 
+  app::ExportOptions export_options;
+  CLI::App* export_cmd = app.add_subcommand(
+      "export", "Write a run's cases (campaigns) or evaluations (searches) as one columnar HDF5 "
+                "or CSV table, parameters and metrics with their units");
+  export_cmd->add_option("dir", export_options.directory,
+                         "A run's output folder (holds cases.jsonl or evaluations.jsonl)")
+      ->required();
+  // Checked by the app (tabular/table_export.h), so a wrong format is exit 2 with its message.
+  export_cmd->add_option("--format", export_options.format, "hdf5 (default) or csv");
+  export_cmd->add_option("--out", export_options.out,
+                         "The file to write (default: DIR/cases.h5, DIR/evaluations.csv, ...)");
+  export_cmd->add_flag("--quiet", export_options.quiet, "No message");
+
   // Every rank reads the same command line and study, so a usage or input error is the same on
   // each: rank 0 alone says it. Another error may be one rank's own (its node, its folder).
   const bool coordinator = engine::WorldRanks().Coordinator();
@@ -125,6 +138,7 @@ int main(int argc, char** argv) {
     if (*rerun_cmd) return app::Rerun(rerun);
     if (*validate_cmd) return app::Validate(validate_path, print_resolved);
     if (*report_cmd) return app::Report(report_dir, report_quiet);
+    if (*export_cmd) return app::Export(export_options);
   } catch (const ConfigError& e) {
     if (coordinator) std::cerr << "error: invalid input\n" << e.what() << "\n";
     return app::kExitInvalidInput;

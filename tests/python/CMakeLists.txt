@@ -1,0 +1,17 @@
+# pytest files of the Python package (python/), each one ctest test, run by Debian's python3 with
+# the build tree's package on PYTHONPATH and the CLI beside it (the tests compare the two).
+if(NOT TARGET _tumbledock)
+  return()
+endif()
+execute_process(COMMAND ${TUMBLEDOCK_PYTHON_EXECUTABLE} -c "import pytest, h5py"
+                RESULT_VARIABLE _pytest_missing OUTPUT_QUIET ERROR_QUIET)
+if(_pytest_missing)
+  message(STATUS "Python tests: off (needs python3-pytest and python3-h5py: scripts/install-deps.sh)")
+  return()
+endif()
+foreach(name study_test run_test evaluate_test export_test)
+  add_test(NAME python_${name}
+    COMMAND ${TUMBLEDOCK_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py)
+  set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${TUMBLEDOCK_PYTHON_DIR};TUMBLEDOCK_EXE=$<TARGET_FILE:tumbledock>;TUMBLEDOCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=2")
+endforeach()
