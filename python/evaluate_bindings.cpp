@@ -2,6 +2,7 @@
 // (analysis::EvaluateCases: the campaign's own case function and records), in parallel with the
 // GIL released; the records come back as the same columns as a campaign's cases.
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>
 
 #include <optional>
 #include <thread>

@@ -143,17 +143,14 @@ class Hdf5Writer : public TableWriter {
     return set;
   }
 
+  /// A scalar variable-length UTF-8 string: h5py reads it as str, MATLAB's h5readatt as char.
   void WriteTextAttribute(hid_t owner, const char* name, const std::string& value) {
-    Id type(Check(H5Tcopy(H5T_C_S1), "write attributes of"), H5Tclose);
-    // A fixed-length string (at least 1 byte): MATLAB's h5readatt and h5py both read it as text.
-    Check(H5Tset_size(type.get(), value.empty() ? 1 : value.size()), "write attributes of");
-    Check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "write attributes of");
     Id space(Check(H5Screate(H5S_SCALAR), "write attributes of"), H5Sclose);
-    Id attribute(Check(H5Acreate2(owner, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                       "write attributes of"),
+    Id attribute(Check(H5Acreate2(owner, name, text_type_.get(), space.get(), H5P_DEFAULT,
+                                  H5P_DEFAULT), "write attributes of"),
                  H5Aclose);
-    const std::string padded = value.empty() ? std::string(1, '\0') : value;
-    Check(H5Awrite(attribute.get(), type.get(), padded.data()), "write attributes of");
+    const char* text = value.c_str();
+    Check(H5Awrite(attribute.get(), text_type_.get(), &text), "write attributes of");
   }
 
   void WriteTextListAttribute(hid_t owner, const char* name, const std::vector<std::string>& values) {

@@ -15,3 +15,5 @@ foreach(name study_test run_test evaluate_test export_test)
   set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${TUMBLEDOCK_PYTHON_DIR};TUMBLEDOCK_EXE=$<TARGET_FILE:tumbledock>;TUMBLEDOCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=2")
 endforeach()
+# evaluate_test measures 1 against 2 threads: nothing else may run beside it (ctest -j).
+set_tests_properties(python_evaluate_test PROPERTIES RUN_SERIAL TRUE PROCESSORS 2)

@@ -52,9 +52,22 @@ def cli(*args, check=True):
     return done
 
 
+# Wall-clock keys (tests/cli/report_compare.h's WithoutTimes): not results.
+TIME_KEYS = {"wall_time_s", "cases_per_second", "evaluations_per_second"}
+
+
+def without_times(value):
+    if isinstance(value, dict):
+        return {k: without_times(v) for k, v in value.items() if k not in TIME_KEYS}
+    if isinstance(value, list):
+        return [without_times(v) for v in value]
+    return value
+
+
 def without_provenance(report):
-    """report.json without what differs between two runs of the same study (times, paths)."""
-    return {k: v for k, v in report.items() if k != "provenance"}
+    """report.json without what differs between two runs of the same study: its provenance (who,
+    when, where) and wall-clock times."""
+    return without_times({k: v for k, v in report.items() if k != "provenance"})
 
 
 def flatten(record, path=""):

@@ -32,8 +32,8 @@ def timed(study, points, threads):
 
 
 def test_same_numbers_and_faster_on_two_threads():
-    study = tumbledock.Study.from_dict(campaign_study(duration_s=40))
-    n = 6
+    study = tumbledock.Study.from_dict(campaign_study(duration_s=100))
+    n = 8
     points = {"debris_spin_deg_s": np.linspace(2, 20, n), "misalignment_mm": np.linspace(0, 4, n),
               "misalignment_direction": np.tile([0.0, 0.0, 1.0], (n, 1))}
     # Best of three: another job on the machine can slow any one measurement.
@@ -53,16 +53,25 @@ def test_same_numbers_and_faster_on_two_threads():
 
 
 def test_gil_is_released_while_evaluating():
-    study = tumbledock.Study.from_dict(campaign_study(duration_s=40))
-    points = {"debris_spin_deg_s": np.array([5.0, 10.0])}
+    study = tumbledock.Study.from_dict(campaign_study(duration_s=150))
+    points = {"debris_spin_deg_s": np.linspace(5.0, 15.0, 4)}
+    took = []
+
+    def work():
+        start = time.perf_counter()
+        tumbledock.evaluate(study, points, 1)
+        took.append(time.perf_counter() - start)
+
     ticks = 0
-    worker = threading.Thread(target=tumbledock.evaluate, args=(study, points, 1))
+    worker = threading.Thread(target=work)
     worker.start()
     while worker.is_alive():
         ticks += 1  # runs only while the worker does not hold the GIL
         time.sleep(0.001)
     worker.join()
-    assert ticks > 20
+    # Held, the main thread would wait for the whole batch: one tick. Released, one per ≈ 1 ms.
+    assert took[0] > 0.05, "the batch is too short to tell"
+    assert ticks > 0.2 * took[0] / 0.001, (ticks, took)
 
 
 def test_bad_points_name_the_parameter():
