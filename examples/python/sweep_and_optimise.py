@@ -10,7 +10,7 @@
 From a clean clone (Debian 12, as root):
     scripts/install-deps.sh && cmake -S . -B build && cmake --build build -j2 --target _tumbledock
     PYTHONPATH=build/python /usr/bin/python3 examples/python/sweep_and_optimise.py [OUT_DIR]
-≈ 1 min on 2 cores; writes OUT_DIR/spin_sweep.png (default: examples/python/out/).
+≈ 10 s on 2 cores; writes OUT_DIR/spin_sweep.png (default: examples/python/out/).
 """
 import sys
 from pathlib import Path
@@ -69,9 +69,13 @@ STUDY = tumbledock.Study.from_dict(
        "debris": dict(BASE["debris"], spin_deg_s=[0, 0, 15])})
 
 
+SIMULATIONS = [0]
+
+
 def objective(x):
     """x: (2, S) weights [R_wheel, R_thrust] of S candidates (scipy's vectorized form)."""
     table = tumbledock.evaluate(STUDY, {"R_wheel": x[0], "R_thrust": x[1]})
+    SIMULATIONS[0] += table.rows
     captured = table["metrics.captured"] == 1
     cost = table["metrics.peak_wheel_momentum"] + SECONDS_PRICE * np.nan_to_num(
         table["metrics.capture_time_s"], nan=0.0)
@@ -80,9 +84,10 @@ def objective(x):
 
 def optimise():
     best = differential_evolution(objective, bounds=[(60, 300), (20, 300)], vectorized=True,
-                                  updating="deferred", popsize=4, maxiter=3, seed=1, polish=False)
+                                  updating="deferred", popsize=6, maxiter=10, seed=1, polish=False)
     print(f"optimised weights: R_wheel {best.x[0]:.1f}, R_thrust {best.x[1]:.1f}, "
-          f"objective {best.fun:.4f} after {best.nfev} simulations")
+          f"objective {best.fun:.4f} after {SIMULATIONS[0]} simulations in "
+          f"{best.nit} generations ({best.message})")
 
 
 if __name__ == "__main__":

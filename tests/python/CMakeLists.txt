@@ -17,3 +17,10 @@ foreach(name study_test run_test evaluate_test export_test)
 endforeach()
 # evaluate_test measures 1 against 2 threads: nothing else may run beside it (ctest -j).
 set_tests_properties(python_evaluate_test PROPERTIES RUN_SERIAL TRUE PROCESSORS 2)
+# The example runs as the README says (its figure and optimisation into the build tree), so a
+# change of the API that breaks it fails here.
+add_test(NAME python_example_test
+  COMMAND ${TUMBLEDOCK_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/sweep_and_optimise.py
+          ${CMAKE_CURRENT_BINARY_DIR}/example_out)
+set_tests_properties(python_example_test PROPERTIES TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${TUMBLEDOCK_PYTHON_DIR};MPLCONFIGDIR=${CMAKE_CURRENT_BINARY_DIR}/matplotlib")
