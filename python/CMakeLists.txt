@@ -28,7 +28,7 @@ endif()
 
 # NO_EXTRAS: no link-time optimisation (the static libraries are not LTO objects, and LTO's
 # serial link took minutes here) and no stripping; hidden visibility is set below instead.
-pybind11_add_module(_tumbledock NO_EXTRAS module.cpp json_bridge.cpp study_bindings.cpp
+pybind11_add_module(_tumbledock NO_EXTRAS module.cpp conversions.cpp study_bindings.cpp
                     run_bindings.cpp evaluate_bindings.cpp)
 set_target_properties(_tumbledock PROPERTIES CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(_tumbledock PRIVATE tumbledock::app tumbledock::tabular)

@@ -20,6 +20,10 @@ nlohmann::json FromPython(const py::handle& value);
 /// arrays of str (tabular/record_columns.h).
 py::dict TableToPython(const tabular::Table& table);
 
+/// `threads` of run and evaluate: 0..kMaxThreads (0: all cores, as the CLI's --threads), else a
+/// ConfigError (StudyError) saying so — never a silent default.
+int CheckedThreads(int threads);
+
 void BindStudy(py::module_& m);     // Study, StudyError
 void BindRun(py::module_& m);       // run, read files, export
 void BindEvaluate(py::module_& m);  // evaluate

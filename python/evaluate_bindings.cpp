@@ -9,7 +9,6 @@
 
 #include "analysis/campaign.h"
 #include "bindings.h"
-#include "core/input_limits.h"
 #include "scenario/case_parameters.h"
 #include "study/study.h"
 
@@ -60,12 +59,7 @@ std::vector<CaseParameters> CasesOf(const py::dict& points) {
 
 py::dict Evaluate(const study::Study& s, const py::dict& points, std::optional<int> threads) {
   const std::vector<CaseParameters> cases = CasesOf(points);
-  int n_threads = threads.value_or(0);
-  if (n_threads < 0 || n_threads > kMaxThreads) {
-    throw ConfigError("threads", "", "expected 0.." + std::to_string(kMaxThreads) +
-                                         " worker threads (0: all cores), got " +
-                                         std::to_string(n_threads));
-  }
+  int n_threads = CheckedThreads(threads.value_or(0));
   if (n_threads == 0) n_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tabular::Table table;
   {

@@ -15,7 +15,7 @@ namespace {
 int RunInto(const study::Study& s, const std::string& dir, int threads, const py::object& progress,
             bool resume, bool force, bool quiet) {
   app::RunOptions options;
-  options.threads = threads;
+  options.threads = CheckedThreads(threads);
   options.quiet = quiet;
   options.resume = resume;
   options.force = force;

@@ -71,7 +71,7 @@ class Result:
         return self.cases if self.cases is not None else self.evaluations
 
     def __repr__(self):
-        parts = [f"{k} {len(v) if k == 'report' else v.rows}" for k, v in
+        parts = [f"{k} {v.rows}" for k, v in
                  (("trajectory", self.trajectory), ("cases", self.cases),
                   ("evaluations", self.evaluations)) if v is not None]
         return f"<tumbledock.Result {self.kind} {', '.join(parts)}>"

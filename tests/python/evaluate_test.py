@@ -91,3 +91,9 @@ def test_a_point_the_model_cannot_take_is_a_record_not_a_crash():
     got = tumbledock.evaluate(campaign_study(duration_s=10), {"inertia_ratio": [0.1]})
     assert got["status"][0] == "error"
     assert got["message"][0]
+
+
+def test_thread_count_is_checked():
+    with pytest.raises(tumbledock.StudyError) as caught:
+        tumbledock.evaluate(campaign_study(), {"debris_spin_deg_s": [1.0]}, threads=-1)
+    assert "worker threads" in str(caught.value)

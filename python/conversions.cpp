@@ -1,8 +1,20 @@
+// Values crossing between Python and the library: JSON documents, tables, thread counts.
 #include <pybind11/numpy.h>
 
 #include "bindings.h"
+#include "core/error.h"
+#include "core/input_limits.h"
 
 namespace tumbledock::python {
+
+int CheckedThreads(int threads) {
+  if (threads < 0 || threads > kMaxThreads) {
+    throw ConfigError("threads", "", "expected 0.." + std::to_string(kMaxThreads) +
+                                         " worker threads (0: all cores), got " +
+                                         std::to_string(threads));
+  }
+  return threads;
+}
 
 py::object ToPython(const nlohmann::json& value) {
   return py::module_::import("json").attr("loads")(value.dump());
