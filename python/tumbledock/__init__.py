@@ -2,7 +2,7 @@
 
     import tumbledock
     result = tumbledock.run("studies/paper-nominal.json")
-    result.report["result"], result.trajectory["t_s"]
+    result.report["result"]["peak_wheel_momentum"], result.trajectory["t"]
 
 Study.load / Study.from_dict check a study exactly as `tumbledock validate` does (StudyError
 carries every issue's JSON pointer); run() runs it as `tumbledock run` does and returns its

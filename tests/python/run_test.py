@@ -1,11 +1,12 @@
 """run() and read(): the Python result is the CLI's report.json, trajectory and cases."""
 import csv
+import json
 
 import numpy as np
 import pytest
 
 import tumbledock
-from conftest import (assert_table_equals_journal, campaign_study, cli, nominal_study,
+from conftest import (SOURCE, assert_table_equals_journal, campaign_study, cli, nominal_study,
                       without_provenance, write_study)
 
 
@@ -67,3 +68,11 @@ def test_claimed_folder_is_refused_as_the_cli_refuses_it(tmp_path):
     with pytest.raises(tumbledock.StudyError) as caught:
         tumbledock.run(nominal_study(duration_s=5), out=tmp_path)
     assert str(tmp_path) in str(caught.value)
+
+
+def test_read_a_committed_report():
+    folder = SOURCE / "reports" / "paper-spherical-montecarlo"
+    result = tumbledock.read(folder)
+    assert result.report == json.loads((folder / "report.json").read_text())
+    assert_table_equals_journal(result.cases, folder / "cases.jsonl")
+    assert result.trajectory is None and result.evaluations is None
