@@ -76,3 +76,12 @@ def test_read_a_committed_report():
     assert result.report == json.loads((folder / "report.json").read_text())
     assert_table_equals_journal(result.cases, folder / "cases.jsonl")
     assert result.trajectory is None and result.evaluations is None
+
+
+def test_an_exception_in_the_progress_callback_reaches_the_caller(tmp_path):
+    def fail(event):
+        raise ZeroDivisionError("from the callback")
+
+    for document in (nominal_study(duration_s=5), campaign_study(cases=2, duration_s=10)):
+        with pytest.raises(ZeroDivisionError):
+            tumbledock.run(document, progress=fail, threads=2)
