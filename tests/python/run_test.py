@@ -70,12 +70,17 @@ def test_claimed_folder_is_refused_as_the_cli_refuses_it(tmp_path):
     assert str(tmp_path) in str(caught.value)
 
 
-def test_read_a_committed_report():
+def test_read_committed_reports():
     folder = SOURCE / "reports" / "paper-spherical-montecarlo"
     result = tumbledock.read(folder)
     assert result.report == json.loads((folder / "report.json").read_text())
     assert_table_equals_journal(result.cases, folder / "cases.jsonl")
     assert result.trajectory is None and result.evaluations is None
+    # A search kind: its evaluations.jsonl.
+    folder = SOURCE / "reports" / "worstcase-spherical"
+    result = tumbledock.read(folder)
+    assert result.kind == "worstcase" and result.cases is None
+    assert_table_equals_journal(result.evaluations, folder / "evaluations.jsonl")
 
 
 def test_an_exception_in_the_progress_callback_reaches_the_caller(tmp_path):
