@@ -11,7 +11,7 @@ if(_pytest_missing)
 endif()
 foreach(name study_test run_test evaluate_test export_test)
   add_test(NAME python_${name}
-    COMMAND ${TUMBLEDOCK_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py)
+    COMMAND ${TUMBLEDOCK_PYTHON_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py)
   set_tests_properties(python_${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${TUMBLEDOCK_PYTHON_DIR};TUMBLEDOCK_EXE=$<TARGET_FILE:tumbledock>;TUMBLEDOCK_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=2")
 endforeach()

@@ -1,7 +1,10 @@
 """evaluate(): the engine's records for given points, equal to a campaign's for the same points,
 the same on 1 and 2 threads, faster on 2, and with the GIL released while it works."""
+import subprocess
+import sys
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,9 +12,14 @@ import pytest
 import tumbledock
 from conftest import assert_table_equals_journal, campaign_study
 
-# 2 threads on 2 cores: ideal 2×; a shared CI machine gives less. At least this much faster, else
-# the batch is not running in parallel (measured ≈ 1.8–1.9× here, docs/python.md).
-MIN_SPEED_UP = 1.25
+# A batch on 2 threads must turn at least half of the machine's extra capacity into speed:
+# speed-up ≥ 1 + (capacity − 1) / 2, capacity being what two independent one-thread processes
+# get at the same moment (≈ 2 on 2 free cores: then ≥ 1.5).
+# Below CAPACITY_TO_TELL the machine is too busy (other sessions: Linux shares the CPU per
+# session) for any speed-up to show, and the test says so instead of guessing.
+CAPACITY_TO_TELL = 1.3
+SPEED_STUDY_DURATION_S = 100
+SPEED_POINTS = 8
 
 
 def campaign_points(cases):
@@ -25,17 +33,48 @@ def test_evaluate_equals_campaign_records(campaign_dir):
     assert_table_equals_journal(got, campaign_dir / "cases.jsonl")
 
 
+def speed_points():
+    n = SPEED_POINTS
+    return {"debris_spin_deg_s": np.linspace(2, 20, n), "misalignment_mm": np.linspace(0, 4, n),
+            "misalignment_direction": np.tile([0.0, 0.0, 1.0], (n, 1))}
+
+
 def timed(study, points, threads):
     start = time.perf_counter()
     table = tumbledock.evaluate(study, points, threads=threads)
     return time.perf_counter() - start, table
 
 
+# One process of the capacity probe: the same batch on one thread, started at an agreed time.
+PROBE = """
+import sys, time
+import numpy as np
+import tumbledock
+sys.path.insert(0, {here!r})
+from conftest import campaign_study
+from evaluate_test import SPEED_STUDY_DURATION_S, speed_points
+study = tumbledock.Study.from_dict(campaign_study(duration_s=SPEED_STUDY_DURATION_S))
+start_at = float(sys.argv[1])
+while time.time() < start_at:
+    time.sleep(0.001)
+t = time.perf_counter()
+tumbledock.evaluate(study, speed_points(), threads=1)
+print(time.perf_counter() - t)
+"""
+
+
+def two_process_time():
+    """The slower of two one-thread processes running the batch at the same time [s]."""
+    code = PROBE.format(here=str(Path(__file__).parent))
+    start_at = time.time() + 1.5  # both imported and waiting by then
+    children = [subprocess.Popen([sys.executable, "-c", code, str(start_at)],
+                                 stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    return max(float(c.communicate()[0]) for c in children)
+
+
 def test_same_numbers_and_faster_on_two_threads():
-    study = tumbledock.Study.from_dict(campaign_study(duration_s=100))
-    n = 8
-    points = {"debris_spin_deg_s": np.linspace(2, 20, n), "misalignment_mm": np.linspace(0, 4, n),
-              "misalignment_direction": np.tile([0.0, 0.0, 1.0], (n, 1))}
+    study = tumbledock.Study.from_dict(campaign_study(duration_s=SPEED_STUDY_DURATION_S))
+    points = speed_points()
     # Best of three: another job on the machine can slow any one measurement.
     one = two = float("inf")
     for _ in range(3):
@@ -45,11 +84,14 @@ def test_same_numbers_and_faster_on_two_threads():
         assert table1.keys() == table2.keys()
         for name in table1:
             np.testing.assert_array_equal(table1[name], table2[name], err_msg=name)
-        if one / two >= MIN_SPEED_UP:
-            break
-    print(f"evaluate {n} points: 1 thread {one:.3f} s, 2 threads {two:.3f} s, "
-          f"speed-up {one / two:.2f}")
-    assert one / two >= MIN_SPEED_UP
+    capacity = 2 * one / two_process_time()
+    speed_up = one / two
+    print(f"evaluate {SPEED_POINTS} points: 1 thread {one:.3f} s, 2 threads {two:.3f} s, "
+          f"speed-up {speed_up:.2f}; two processes together: capacity {capacity:.2f}")
+    if capacity < CAPACITY_TO_TELL:
+        pytest.skip(f"the machine gives two processes {capacity:.2f}× one now (busy): "
+                    "a speed-up cannot show")
+    assert speed_up >= 1 + (capacity - 1) / 2
 
 
 def test_gil_is_released_while_evaluating():
