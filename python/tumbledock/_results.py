@@ -38,13 +38,15 @@ class Table(dict):
 
 
 def _trajectory(text):
-    """trajectory.csv as {column name: float64 array} (every column of it is numeric)."""
+    """trajectory.csv as {column name: float64 array} (every column of it is numeric). Its
+    columns are SI, named by symbol, not by unit (report/simulation_output.cpp; docs/python.md
+    lists them), so no units are guessed here."""
     reader = csv.reader(io.StringIO(text))
     names = next(reader)
     data = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2)
     data = data.reshape(-1, len(names))
     return Table({n: np.ascontiguousarray(data[:, i]) for i, n in enumerate(names)},
-                 {n: _core.unit_of(n) for n in names}, {n: "number" for n in names})
+                 {}, {n: "number" for n in names})
 
 
 class Result:
