@@ -21,12 +21,16 @@ if(TUMBLEDOCK_MPI)
 endif()
 # The HDF5 export (tabular/, libhdf5-dev): on when HDF5's C library is found; without it the
 # export writes CSV only and says so.
+# AUTO, as TUMBLEDOCK_PYTHON (python/CMakeLists.txt): found later, used at the next configure.
 find_package(HDF5 COMPONENTS C QUIET)
-option(TUMBLEDOCK_HDF5 "Build the HDF5 export (tumbledock export --format hdf5)" ${HDF5_FOUND})
-if(TUMBLEDOCK_HDF5)
+set(TUMBLEDOCK_HDF5 AUTO CACHE STRING "The HDF5 export: AUTO (when found), ON, OFF")
+if(TUMBLEDOCK_HDF5 AND (HDF5_FOUND OR NOT TUMBLEDOCK_HDF5 STREQUAL "AUTO"))
   find_package(HDF5 COMPONENTS C REQUIRED)
+  set(TUMBLEDOCK_WITH_HDF5 ON)
 else()
-  message(STATUS "HDF5 not found (libhdf5-dev): tumbledock export writes CSV only")
+  set(TUMBLEDOCK_WITH_HDF5 OFF)
+  message(STATUS "HDF5 export: off (libhdf5-dev not found, or TUMBLEDOCK_HDF5=OFF): "
+                 "tumbledock export writes CSV only")
 endif()
 if(TUMBLEDOCK_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

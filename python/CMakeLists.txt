@@ -16,10 +16,12 @@ if(Python_FOUND AND Python_NumPy_FOUND)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 2.10 CONFIG QUIET)
 endif()
-option(TUMBLEDOCK_PYTHON "Build the tumbledock Python module" ${pybind11_FOUND})
-if(NOT TUMBLEDOCK_PYTHON)
-  message(STATUS "Python module: off (needs pybind11-dev, python3-dev and python3-numpy: "
-                 "scripts/install-deps.sh)")
+# AUTO (not a boolean option cached at the first configure): a build tree configured before
+# install-deps.sh added pybind11 gets the module at its next configure.
+set(TUMBLEDOCK_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (when found), ON, OFF")
+if(NOT TUMBLEDOCK_PYTHON OR (TUMBLEDOCK_PYTHON STREQUAL "AUTO" AND NOT pybind11_FOUND))
+  message(STATUS "Python module: off (TUMBLEDOCK_PYTHON=OFF, or pybind11-dev, python3-dev or "
+                 "python3-numpy missing: scripts/install-deps.sh)")
   return()
 endif()
 if(NOT pybind11_FOUND)
