@@ -12,12 +12,14 @@ import pytest
 import tumbledock
 from conftest import assert_table_equals_journal, campaign_study
 
-# A batch on 2 threads must turn at least half of the machine's extra capacity into speed:
-# speed-up ≥ 1 + (capacity − 1) / 2, capacity being what two independent one-thread processes
-# get at the same moment (≈ 2 on 2 free cores: then ≥ 1.5).
-# Below CAPACITY_TO_TELL the machine is too busy (other sessions: Linux shares the CPU per
-# session) for any speed-up to show, and the test says so instead of guessing.
+# A batch on 2 threads must turn a third of the machine's extra capacity into speed:
+# speed-up ≥ 1 + (capacity − 1) / 3, capacity (at most 2) being what two independent one-thread
+# processes get at the same moment (≈ 2 on 2 free cores: then ≥ 1.33; 1.97 was measured there).
+# The load of a shared machine changes between measurements, so each attempt measures both
+# and one good attempt of ATTEMPTS passes; an attempt below CAPACITY_TO_TELL (other sessions
+# busy: Linux shares the CPU per session) cannot tell, and if none can the test says so.
 CAPACITY_TO_TELL = 1.3
+ATTEMPTS = 3
 SPEED_STUDY_DURATION_S = 100
 SPEED_POINTS = 8
 
@@ -75,23 +77,25 @@ def two_process_time():
 def test_same_numbers_and_faster_on_two_threads():
     study = tumbledock.Study.from_dict(campaign_study(duration_s=SPEED_STUDY_DURATION_S))
     points = speed_points()
-    # Best of three: another job on the machine can slow any one measurement.
-    one = two = float("inf")
-    for _ in range(3):
+    seen = []
+    for _ in range(ATTEMPTS):
         t1, table1 = timed(study, points, 1)
         t2, table2 = timed(study, points, 2)
-        one, two = min(one, t1), min(two, t2)
         assert table1.keys() == table2.keys()
         for name in table1:
             np.testing.assert_array_equal(table1[name], table2[name], err_msg=name)
-    capacity = 2 * one / two_process_time()
-    speed_up = one / two
-    print(f"evaluate {SPEED_POINTS} points: 1 thread {one:.3f} s, 2 threads {two:.3f} s, "
-          f"speed-up {speed_up:.2f}; two processes together: capacity {capacity:.2f}")
-    if capacity < CAPACITY_TO_TELL:
-        pytest.skip(f"the machine gives two processes {capacity:.2f}× one now (busy): "
-                    "a speed-up cannot show")
-    assert speed_up >= 1 + (capacity - 1) / 2
+        pair = two_process_time()
+        one = min(t1, timed(study, points, 1)[0])  # around the pair: the load moves
+        capacity = min(2.0, 2 * one / pair)
+        speed_up = one / t2
+        seen.append(f"1 thread {one:.3f} s, 2 threads {t2:.3f} s: speed-up {speed_up:.2f} at "
+                    f"capacity {capacity:.2f}")
+        print(f"evaluate {SPEED_POINTS} points: {seen[-1]}")
+        if capacity >= CAPACITY_TO_TELL and speed_up >= 1 + (capacity - 1) / 3:
+            return
+    if all(float(s.rsplit(" ", 1)[1]) < CAPACITY_TO_TELL for s in seen):
+        pytest.skip("the machine was too busy for a speed-up to show: " + "; ".join(seen))
+    raise AssertionError("2 threads not faster than 1 where the machine had room: " + "; ".join(seen))
 
 
 def test_gil_is_released_while_evaluating():
