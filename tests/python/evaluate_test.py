@@ -16,9 +16,10 @@ from conftest import assert_table_equals_journal, campaign_study
 # speed-up ≥ 1 + (capacity − 1) / 3, capacity (at most 2) being what two independent one-thread
 # processes get at the same moment (≈ 2 on 2 free cores: then ≥ 1.33; 1.97 was measured there).
 # The load of a shared machine changes between measurements, so each attempt measures both
-# and one good attempt of ATTEMPTS passes; an attempt below CAPACITY_TO_TELL (other sessions
+# (each time the best of two: 1 thread against 1 thread read as 1.09 once) and one good attempt
+# of ATTEMPTS passes; an attempt below CAPACITY_TO_TELL (other sessions
 # busy: Linux shares the CPU per session) cannot tell, and if none can the test says so.
-CAPACITY_TO_TELL = 1.3
+CAPACITY_TO_TELL = 1.5
 ATTEMPTS = 3
 SPEED_STUDY_DURATION_S = 100
 SPEED_POINTS = 8
@@ -84,6 +85,7 @@ def test_same_numbers_and_faster_on_two_threads():
         assert table1.keys() == table2.keys()
         for name in table1:
             np.testing.assert_array_equal(table1[name], table2[name], err_msg=name)
+        t2 = min(t2, timed(study, points, 2)[0])
         pair = two_process_time()
         one = min(t1, timed(study, points, 1)[0])  # around the pair: the load moves
         capacity = min(2.0, 2 * one / pair)
