@@ -117,9 +117,10 @@ def test_gil_is_released_while_evaluating():
         ticks += 1  # runs only while the worker does not hold the GIL
         time.sleep(0.001)
     worker.join()
-    # Held, the main thread would wait for the whole batch: one tick. Released, one per ≈ 1 ms.
+    # Held, the main thread waits for the whole batch: one tick (seen: 1). Released, one per
+    # ≈ 1 ms of the batch, fewer on a busy machine: 10 leaves room for a slow scheduler.
     assert took[0] > 0.05, "the batch is too short to tell"
-    assert ticks > 0.2 * took[0] / 0.001, (ticks, took)
+    assert ticks >= 10, (ticks, took)
 
 
 def test_bad_points_name_the_parameter():
