@@ -14,7 +14,7 @@ from conftest import assert_table_equals_journal, campaign_study
 
 # A batch on 2 threads must turn a third of the machine's extra capacity into speed:
 # speed-up ≥ 1 + (capacity − 1) / 3, capacity (at most 2) being what two independent one-thread
-# processes get at the same moment (≈ 2 on 2 free cores: then ≥ 1.33; 1.97 was measured there).
+# processes get at the same moment (≈ 2 on 2 free cores: then ≥ 1.33; 2.00 was measured there).
 # The load of a shared machine changes between measurements, so each attempt measures both
 # (each time the best of two: 1 thread against 1 thread read as 1.09 once) and one good attempt
 # of ATTEMPTS passes; an attempt below CAPACITY_TO_TELL (other sessions
