@@ -1,8 +1,9 @@
 # Warnings and sanitizer flags applied per target, never globally.
 function(tumbledock_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
-    # GCC 12 reports false positives inside Eigen's fixed-size expressions.
-    -Wno-maybe-uninitialized)
+    # GCC 12 reports false positives inside Eigen's fixed-size expressions (clang has no such
+    # option and would warn about it on every file).
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   # -fno-sanitize-recover=all: a UBSan finding stops the program (exit ≠ 0) instead of printing
   # and going on, so that scripts/sanitize.sh and the fuzzers fail on it.
   if(TUMBLEDOCK_SANITIZE)

@@ -1,33 +1,20 @@
 #!/usr/bin/env bash
-# The fuzz job (issue 17; docs/ci.md): builds the libFuzzer harnesses of fuzz/ with clang in
-# build-fuzz/ (-DTUMBLEDOCK_FUZZ=ON: ASan + UBSan + coverage), replays the committed corpus and
+# The fuzz job (issue 17; docs/ci.md): builds the libFuzzer harnesses of fuzz/ in the shared
+# instrumented clang build (scripts/sanitized-build.sh, build-sanitize/: ASan + UBSan +
+# coverage; after scripts/sanitize.sh nothing is left to compile), replays the committed corpus and
 # regression inputs, then fuzzes each harness for a fixed time (both at once, one core each).
 # A crash, hang (> 10 s), memory blow-up (> 2 GB) or sanitizer report fails the job; its input is
 # copied to fuzz/regressions/<kind>/ so that it can be committed as a regression test (ctest
 # replays that folder: fuzz/CMakeLists.txt, tests/fuzz). Runs alone or from scripts/test.sh.
 #   FUZZ_SECONDS=60       fuzzing time per harness
-#   FUZZ_BUILD_DIR=DIR    another build folder (default build-fuzz/)
+#   SANITIZE_BUILD_DIR=DIR  another build folder (default build-sanitize/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/scripts/install-deps.sh" --with-fuzz
-build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
+build=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
 seconds=${FUZZ_SECONDS:-60}
 kinds=(study journal)
 
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache
-                                         -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-# -gline-tables-only: file:line in reports without full debug info (a third less compile time).
-# Only the libraries the harnesses reach are built (no tests, benchmarks, CLI; no MPI backend,
-# which a reader never touches).
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
-  -DTUMBLEDOCK_FUZZ=ON -DTUMBLEDOCK_BUILD_TESTS=OFF -DTUMBLEDOCK_BUILD_BENCH=OFF \
-  -DTUMBLEDOCK_MPI=OFF "${launcher[@]}" >/dev/null
-start=$SECONDS
-cmake --build "$build" -j"$(nproc)" --target study_reader_fuzz journal_reader_fuzz
-echo "fuzz: build $((SECONDS - start)) s" >&2
+"$root/scripts/sanitized-build.sh" study_reader_fuzz journal_reader_fuzz
 
 # clang's runtime finds llvm-symbolizer by that name only; Debian's llvm-14 installs it here.
 [[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]] && export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer

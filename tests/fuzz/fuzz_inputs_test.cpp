@@ -48,6 +48,20 @@ TEST(FuzzInputs, StudyCorpusLoadsTheGoodAndRefusesTheBad) {
   }
 }
 
+// The whole malformed-study gallery (tests/cli/bad_studies, which the CLI tests run through
+// `validate`) through the harness's entry in one process: in the sanitizer job (scripts/sanitize.sh)
+// this is every malformed input under ASan + UBSan at the cost of one start-up, not 320.
+TEST(FuzzInputs, EveryMalformedStudyOfTheGalleryIsRefused) {
+  const fs::path dir = fs::path(TUMBLEDOCK_SOURCE_DIR) / "tests" / "cli" / "bad_studies";
+  long refused = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json" || e.path().filename() == "manifest.json") continue;
+    EXPECT_EQ(Read(ReadStudyBytes, Bytes(e.path())), Outcome::kRejected) << e.path().filename();
+    ++refused;
+  }
+  EXPECT_GE(refused, 300);  // the gallery of issue 17 (≥ 200 asked)
+}
+
 TEST(FuzzInputs, JournalCorpusHoldsRecordsOfBothJournals) {
   const std::vector<fs::path> inputs = InputsOf("corpus/journal");
   ASSERT_GE(inputs.size(), 2u) << "the seed corpus fuzz/corpus/journal is missing";
