@@ -11,9 +11,11 @@
 
 namespace tumbledock::app {
 
-/// One control step of the closed loop on one core of the reference machine [s]: the 600 s
-/// nominal docking (6,000 steps at 10 Hz) takes 78–85 ms in bench/docking_bench (issue 19), so
-/// 15 µs rounds it up. A run's step count bounds its cost: the SDRE solve dominates every step.
+/// One control step of the closed loop on one core of the reference machine [s], a ceiling: the
+/// 600 s nominal docking (6,000 steps at 10 Hz) takes 54–58 ms in bench/docking_bench (issue 19,
+/// docs/performance.md), 9–10 µs a step; 15 µs leaves room for the steps that cost more (more
+/// warm-start iterations, the exact closed-loop check when the certificate is inconclusive). A
+/// run's step count bounds its cost: the SDRE solve dominates every step.
 inline constexpr double kSecondsPerControlStep = 15e-6;
 
 /// Bytes each output record takes, measured on the committed reports (docs/estimate.md).

@@ -332,7 +332,15 @@ FolderComparison CompareFolders(const fs::path& committed, const fs::path& regen
     return result;
   }
   const std::set<std::string> a = FilesUnder(committed), b = FilesUnder(regenerated);
+  // Not results, never committed (.gitignore): restart.jsonl is a resume cache in completion
+  // order, .tumbledock the output folder's marker and lock (app/output_folder.h). Skipped on both
+  // sides: a report regenerated in place (scripts/regenerate-reports.sh) leaves both beside it.
+  const auto not_a_result = [](const std::string& file) {
+    const std::string name = fs::path(file).filename().string();
+    return name == "restart.jsonl" || name == ".tumbledock";
+  };
   for (const std::string& file : a) {
+    if (not_a_result(file)) continue;
     if (KindOf(file) == Kind::kSkipped) {
       ++result.files_skipped;
       if (!b.count(file)) result.mismatches.push_back({file, "(present)", kAbsent, "file missing in the regenerated folder"});
@@ -347,10 +355,7 @@ FolderComparison CompareFolders(const fs::path& committed, const fs::path& regen
     result.mismatches.insert(result.mismatches.end(), m.begin(), m.end());
   }
   for (const std::string& file : b) {
-    // Not results, never committed (.gitignore): restart.jsonl is a resume cache in completion
-    // order, .tumbledock the output folder's marker and lock (app/output_folder.h).
-    const std::string name = fs::path(file).filename().string();
-    if (name == "restart.jsonl" || name == ".tumbledock") continue;
+    if (not_a_result(file)) continue;
     if (!a.count(file)) result.mismatches.push_back({file, kAbsent, "(present)", "file not in the committed folder"});
   }
   return result;

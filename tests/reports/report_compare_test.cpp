@@ -159,6 +159,21 @@ TEST(CompareReports, AFileOnOneSideOnlyIsAMismatch) {
       << Describe(c.mismatches);
 }
 
+// A run's resume cache and folder marker are not results: left beside a report regenerated in
+// place, or written by the regeneration, on either side they are no mismatch (any other file is).
+TEST(CompareReports, TheResumeCacheAndTheFolderMarkerAreNotResults) {
+  const fs::path a = FreshDir("cache_a"), b = FreshDir("cache_b");
+  Write(a / "report.json", "{}");
+  Write(a / "restart.jsonl", "{\"key\": 1}\n");
+  Write(a / ".tumbledock", "a");
+  Write(a / "sub" / "restart.jsonl", "x\n");
+  Write(b / "report.json", "{}");
+  Write(b / ".tumbledock", "b");
+  EXPECT_TRUE(CompareFolders(a, b).mismatches.empty()) << Describe(CompareFolders(a, b).mismatches);
+  Write(a / "restart.json", "{}");  // a near name is still a file on one side only
+  EXPECT_EQ(Wheres(CompareFolders(a, b).mismatches), (std::vector<std::string>{"restart.json"}));
+}
+
 // The check can fail on a real report: a copy of the committed paper-nominal folder with one
 // number changed in its 10th significant digit is reported at that number and nowhere else.
 TEST(CompareReports, APerturbedCommittedNumberIsFound) {
