@@ -114,7 +114,6 @@ RunEstimate EstimateJob(const study::Study& s) {
 /// "1.7 min", "42 s", "3.1 h", "2.0 d".
 std::string ShowDuration(double seconds) {
   std::ostringstream out;
-  out.precision(2);
   if (seconds < 90.0) {
     out << std::fixed << std::setprecision(seconds < 10.0 ? 1 : 0) << seconds << " s";
   } else if (seconds < 90.0 * 60.0) {

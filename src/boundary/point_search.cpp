@@ -120,8 +120,10 @@ long IndependentSearchCeiling(const BoundaryJob& s) {
 
 long PointSimulationCeiling(const BoundaryJob& s) {
   const BoundarySpec& b = s.boundary;
-  // Each spin's search: the point's counterexamples and its latest spins' worst points.
-  const long warm = b.verification.max_corrections + static_cast<long>(kSpinWarmStarts);
+  // Each spin's search: the point's extra warm starts (its counterexamples, or for a refinement
+  // point the two runs of its verification point) and its latest spins' worst points.
+  const long extra = std::max<long>(b.verification.max_corrections, 2);
+  const long warm = extra + static_cast<long>(kSpinWarmStarts);
   const long root = b.spin.max_evaluations *
                     search::WorstCaseCeiling(s.simulation, AnySet(s), InnerSettings(s), warm);
   return (1 + b.verification.max_corrections) * (root + IndependentSearchCeiling(s));
