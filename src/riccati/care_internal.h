@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Dense>
@@ -39,14 +40,10 @@ bool IsSymmetric(const MatN<N>& X) {
   return (X - X.transpose()).cwiseAbs().maxCoeff() <= kSymmetryTolerance * scale;
 }
 
-/// Checks the input and forms G and the symmetric part of Q. Returns a reason string
-/// (static) when the input is invalid, nullptr when it is fine.
+/// The checks of Q and R and G = B·R⁻¹·Bᵀ, Q_sym from scratch (PrepareCare's B, Q, R part).
 template <int N, int M>
-const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, const MatN<N>& Q,
-                        const Eigen::Matrix<double, M, M>& R, MatN<N>& G, MatN<N>& Q_sym) {
-  if (!A.allFinite() || !B.allFinite() || !Q.allFinite() || !R.allFinite()) {
-    return "non-finite entry in A, B, Q or R";
-  }
+const char* PrepareConstantTerms(const Eigen::Matrix<double, N, M>& B, const MatN<N>& Q,
+                                 const Eigen::Matrix<double, M, M>& R, MatN<N>& G, MatN<N>& Q_sym) {
   if (!IsSymmetric<N>(Q)) return "Q is not symmetric";
   if (!IsSymmetric<M>(R)) return "R is not symmetric";
   const Eigen::Matrix<double, M, M> R_sym = 0.5 * (R + R.transpose());
@@ -58,6 +55,54 @@ const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, 
   if (!G.allFinite()) return "B·R⁻¹·Bᵀ is not finite (R nearly singular)";
   Q_sym = 0.5 * (Q + Q.transpose());
   return nullptr;
+}
+
+/// Bitwise equality (a cache key: −0.0 and 0.0 differ, as they may in what is computed from them).
+template <typename Matrix>
+bool SameBits(const Matrix& a, const Matrix& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+/// Checks the input and forms G and the symmetric part of Q. Returns a reason string
+/// (static) when the input is invalid, nullptr when it is fine.
+/// An SDRE run asks at every control step with the same B, Q and R and a new A, so the part that
+/// depends on B, Q and R only (the checks of Q and R, R's Cholesky, G) is remembered for the
+/// calling thread's last kRemembered (B, Q, R), keyed by their bits: what it returns is what a
+/// fresh computation returns, bit for bit (a split problem's two halves are two entries).
+template <int N, int M>
+const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, const MatN<N>& Q,
+                        const Eigen::Matrix<double, M, M>& R, MatN<N>& G, MatN<N>& Q_sym) {
+  if (!A.allFinite() || !B.allFinite() || !Q.allFinite() || !R.allFinite()) {
+    return "non-finite entry in A, B, Q or R";
+  }
+  struct Remembered {
+    Eigen::Matrix<double, N, M> B;
+    MatN<N> Q, G, Q_sym;
+    Eigen::Matrix<double, M, M> R;
+    const char* why = nullptr;
+    bool used = false;
+  };
+  constexpr std::size_t kRemembered = 4;
+  thread_local std::array<Remembered, kRemembered> memo;
+  thread_local std::size_t next = 0;
+  for (const Remembered& m : memo) {
+    if (m.used && SameBits(m.B, B) && SameBits(m.Q, Q) && SameBits(m.R, R)) {
+      G = m.G;
+      Q_sym = m.Q_sym;
+      return m.why;
+    }
+  }
+  const char* why = PrepareConstantTerms<N, M>(B, Q, R, G, Q_sym);
+  Remembered& m = memo[next];
+  next = (next + 1) % kRemembered;
+  m.B = B;
+  m.Q = Q;
+  m.R = R;
+  m.G = G;
+  m.Q_sym = Q_sym;
+  m.why = why;
+  m.used = true;
+  return why;
 }
 
 /// The common start of every method: sets result.method, checks the input and forms G and

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <limits>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -190,6 +192,71 @@ TEST(GaussJordanSolve, ReportsSingularAndNonFiniteMatrices) {
   nearly(5, 5) = 1e-14;
   X.setOnes();
   EXPECT_LT((internal::GaussJordanSolveInPlace<6, 2>(nearly, X)), 1e-12);
+}
+
+
+/// PrepareCare against PrepareConstantTerms (the same terms computed afresh, no memory) on
+/// inputs that cycle through more (B, Q, R) than the thread remembers, with one-bit changes and
+/// invalid inputs among them: every answer must be the fresh one, bit for bit.
+TEST(PrepareCare, RememberedTermsAreTheFreshOnesBitForBit) {
+  SplitMix64 rng(7);
+  struct Input {
+    Eigen::Matrix<double, 6, 3> B;
+    Eigen::Matrix<double, 6, 6> Q;
+    Eigen::Matrix<double, 3, 3> R;
+  };
+  std::vector<Input> inputs;
+  for (int k = 0; k < 7; ++k) {
+    Input in;
+    in.B = Eigen::Matrix<double, 6, 3>::Zero();
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 3; ++j) in.B(i, j) = rng.Uniform(-1.0, 1.0);
+    }
+    const Eigen::Matrix<double, 6, 6> X = RandomMatrix<6>(rng);
+    in.Q = X * X.transpose() + Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 3, 3> Y = RandomMatrix<3>(rng);
+    in.R = Y * Y.transpose() + 0.1 * Eigen::Matrix<double, 3, 3>::Identity();
+    inputs.push_back(in);
+  }
+  // The last bit of one entry of B: another key, another G.
+  inputs.push_back(inputs[0]);
+  inputs.back().B(2, 1) = std::nextafter(inputs.back().B(2, 1), 2.0);
+  // −0.0 against 0.0 is another key too.
+  inputs.push_back(inputs[1]);
+  inputs.back().B(0, 0) = 0.0;
+  inputs.push_back(inputs[1]);
+  inputs.back().B(0, 0) = -0.0;
+  // Invalid: R indefinite, Q asymmetric (remembered as invalid, with the reason).
+  inputs.push_back(inputs[2]);
+  inputs.back().R(1, 1) = -5.0;
+  inputs.push_back(inputs[3]);
+  inputs.back().Q(0, 5) += 1e-3;
+
+  const Eigen::Matrix<double, 6, 6> A = RandomMatrix<6>(rng);
+  int compared = 0;
+  for (int round = 0; round < 3; ++round) {
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      // Twice in a row (a hit), then the next (a miss that evicts the oldest).
+      for (int again = 0; again < 2; ++again) {
+        const Input& in = inputs[(k * (round + 1)) % inputs.size()];
+        Eigen::Matrix<double, 6, 6> G, Q_sym, G_fresh, Q_sym_fresh;
+        const char* why = internal::PrepareCare<6, 3>(A, in.B, in.Q, in.R, G, Q_sym);
+        const char* fresh = internal::PrepareConstantTerms<6, 3>(in.B, in.Q, in.R, G_fresh, Q_sym_fresh);
+        ASSERT_EQ(why, fresh);
+        if (fresh != nullptr) continue;
+        EXPECT_TRUE(internal::SameBits(G, G_fresh));
+        EXPECT_TRUE(internal::SameBits(Q_sym, Q_sym_fresh));
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 40);
+  // A non-finite A is refused before any remembered term is looked at.
+  Eigen::Matrix<double, 6, 6> A_nan = A;
+  A_nan(3, 3) = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix<double, 6, 6> G, Q_sym;
+  const char* refused = internal::PrepareCare<6, 3>(A_nan, inputs[0].B, inputs[0].Q, inputs[0].R, G, Q_sym);
+  EXPECT_NE(refused, nullptr);
 }
 
 }  // namespace
