@@ -149,7 +149,7 @@ int RunStudy(const study::Study& s, const std::string& path, const std::string& 
     // Before anything runs, what it may cost: the ceiling from the study's budgets
     // (app/run_estimate.h); the progress line's ETA follows once evaluations finish.
     std::cerr << s.name << ": plan: "
-              << Describe(EstimateRun(s), context.threads * engine::WorldRanks().size) << "\n";
+              << Describe(EstimateRun(s), context.threads, engine::WorldRanks().size) << "\n";
   }
   const int code = RunJob(s.Job(), target, context);
   if (code == kExitSuccess) WriteHumanReport(dir, options.quiet);

@@ -168,14 +168,17 @@ RunEstimate& RunEstimate::operator+=(const RunEstimate& other) {
 
 RunEstimate EstimateRun(const study::Study& s) { return EstimateJob(s); }
 
-std::string Describe(const RunEstimate& e, int threads) {
+std::string Describe(const RunEstimate& e, int threads, int ranks) {
+  threads = std::max(1, threads);
+  ranks = std::max(1, ranks);
   std::ostringstream out;
   out << "at most " << ShowCount(e.simulations)
       << (e.simulations == 1.0 ? " simulation (" : " simulations (")
       << ShowCount(e.control_steps) << " control steps): at most "
-      << ShowDuration(e.TimeCeiling(threads)) << " on " << threads
-      << (threads == 1 ? " thread" : " threads") << "; about " << ShowBytes(e.output_bytes)
-      << " written";
+      << ShowDuration(e.TimeCeiling(threads * ranks)) << " on ";
+  if (ranks > 1) out << ranks << " ranks x ";
+  out << threads << (threads == 1 ? " thread" : " threads") << "; about "
+      << ShowBytes(e.output_bytes) << " written";
   if (e.boundary) out << " (root searches stop far earlier: the committed boundaries spent 4-7 % of this)";
   return out.str();
 }

@@ -42,7 +42,8 @@ struct RunEstimate {
 RunEstimate EstimateRun(const study::Study& s);
 
 /// One line for the console, e.g. "at most 2,310 simulations (1.4e+07 control steps): at most
-/// 1.8 min on 2 threads; about 5.2 MB written".
-std::string Describe(const RunEstimate& e, int threads);
+/// 1.8 min on 2 threads; about 5.2 MB written"; with MPI ranks "... on 4 ranks x 2 threads" (the
+/// time then for ranks × threads workers).
+std::string Describe(const RunEstimate& e, int threads, int ranks = 1);
 
 }  // namespace tumbledock::app

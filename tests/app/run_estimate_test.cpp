@@ -76,6 +76,10 @@ TEST(RunEstimate, DescribeSaysTheCeilingAndTheThreads) {
   EXPECT_EQ(Describe(e, 1),
             "at most 1 simulation (6,000 control steps): at most 0.1 s on 1 thread; about 2.6 MB "
             "written");
+  // Under MPI the workers are ranks × threads, and the line says which.
+  EXPECT_EQ(Describe(e, 2, 4),
+            "at most 1 simulation (6,000 control steps): at most 0.0 s on 4 ranks x 2 threads; "
+            "about 2.6 MB written");
   e.boundary = true;  // a ceiling twenty times what boundaries spend is said to be one
   EXPECT_NE(Describe(e, 1).find("the committed boundaries spent 4-7 % of this"), std::string::npos);
 }
