@@ -5,10 +5,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
 #include "analysis/campaign.h"
 #include "core/error.h"
@@ -126,6 +130,52 @@ void RemovePreviousReport(const std::string& dir) {
   SyncFolder(dir);
 }
 
+/// NAME.tmp.<12 hex digits>: a temporary file of core/safe_file.h that was never renamed.
+bool IsTemporaryFileName(const std::string& name) {
+  constexpr std::size_t kDigits = 12;
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0 || name.size() != at + 5 + kDigits) return false;
+  return name.find_first_not_of("0123456789abcdef", at + 5) == std::string::npos;
+}
+
+/// .gnuplot-XXXXXX: a staging folder of report/gnuplot.cpp (mkdtemp's six letters or digits).
+bool IsStagingFolderName(const std::string& name) {
+  constexpr std::string_view kPrefix = ".gnuplot-";
+  if (name.size() != kPrefix.size() + 6 || name.compare(0, kPrefix.size(), kPrefix) != 0) return false;
+  return std::all_of(name.begin() + kPrefix.size(), name.end(),
+                     [](unsigned char c) { return std::isalnum(c) != 0; });
+}
+
+/// What only a run killed by SIGKILL (or a power cut) leaves: gnuplot's staging folders and
+/// temporary files never renamed, in DIR and in its subfolders (a feasibility study's parts),
+/// neither a link nor reached through one. Under the folder's lock no live run owns them.
+void RemoveLeftovers(const std::string& dir, int depth) {
+  std::error_code error;
+  std::vector<fs::path> leftovers, subfolders;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    const fs::file_status status = it->symlink_status(error);
+    if (error) break;
+    if (fs::is_directory(status)) {
+      if (IsStagingFolderName(name)) {
+        leftovers.push_back(it->path());
+      } else if (depth > 0) {
+        subfolders.push_back(it->path());
+      }
+    } else if (fs::is_regular_file(status) && IsTemporaryFileName(name)) {
+      leftovers.push_back(it->path());
+    }
+  }
+  for (const fs::path& p : leftovers) {
+    fs::remove_all(p, error);  // never follows a link inside a staging folder
+    if (error) {
+      throw ConfigError(dir, "", "cannot remove what an interrupted run left: " +
+                                     FileError("cannot remove", p.string(), error.value()));
+    }
+  }
+  for (const fs::path& p : subfolders) RemoveLeftovers(p.string(), depth - 1);
+}
+
 }  // namespace
 
 bool IsTumbledockOutput(const std::string& dir) {
@@ -150,7 +200,8 @@ OutputFolder::OutputFolder(const std::string& dir, bool resume, bool force) {
   lock_fd_ = LockFolder(dir);
   try {
     CheckAcceptsNewFiles(dir);
-    // Under --force a foreign folder's report.json is someone else's file: never deleted.
+    // Under --force a foreign folder's files are someone else's: never deleted.
+    if (ours) RemoveLeftovers(dir, 1);
     if (!resume && ours) RemovePreviousReport(dir);
   } catch (...) {
     ::close(lock_fd_);

@@ -12,6 +12,9 @@
 ///   run that is opening it); it holds the pid of the last run that locked it, for the message.
 /// - DIR must accept new files (a temporary file is created and removed), so a read-only folder
 ///   is refused before a search spends its budget.
+/// - What a run killed by SIGKILL leaves in a tumbledock folder or its subfolders — gnuplot's
+///   staging folders (.gnuplot-XXXXXX) and temporary files never renamed (NAME.tmp.<12 hex>) — is
+///   removed, under the lock, before anything is written (also on `--resume`).
 /// - A fresh run (not `--resume`) of a tumbledock folder first removes the previous run's
 ///   report.json, then report.html, and syncs the folder: a run killed later cannot leave an old
 ///   report beside its new journal (nor can `report DIR` rebuild the page from it).

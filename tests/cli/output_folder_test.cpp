@@ -1,7 +1,7 @@
 // Outputs stay where they are told (issue 17, app/output_folder.h, core/safe_file.h): a symbolic
 // link planted inside an output folder is never written through, a folder another run is using is
 // refused, a foreign non-empty folder is refused without --force, a fresh run removes the previous
-// report before it starts, a failing write leaves no temporary file and says why, a read-only
+// report before it starts, what a killed run left is removed, a failing write leaves no temporary file and says why, a read-only
 // folder is refused before any simulation, `report DIR` embeds only figures inside DIR, and an
 // output path that is a file is refused. Each runs the real tool on small studies.
 #include <gtest/gtest.h>
@@ -278,6 +278,40 @@ TEST(OutputFolder, AFreshRunRemovesThePreviousReportFirst) {
   EXPECT_FALSE(fs::exists(out + "/report.json"));
   EXPECT_FALSE(fs::exists(out + "/report.html"));
   EXPECT_EQ(RunTool("report '" + out + "' --quiet").exit_code, 2);
+}
+
+// What only a killed run leaves — gnuplot's staging folders, temporary files never renamed, here
+// and in a part's subfolder — is gone after the next run into the folder; look-alikes, a link with
+// a staging folder's name and what it points to are not touched.
+TEST(OutputFolder, WhatAKilledRunLeftIsRemovedAndNothingElse) {
+  const std::string dir = FreshDir("folder-killed-leftovers");
+  const std::string study = WriteStudy(Common("simulation", "folder-killed-leftovers"), dir, "sim");
+  const std::string out = MarkedFolder(dir + "/out");
+  fs::create_directories(out + "/.gnuplot-a1B2c3");
+  WriteText(out + "/.gnuplot-a1B2c3/peak.png", "half a figure");
+  WriteText(out + "/report.json.tmp.0123456789ab", "{\"half\":");
+  fs::create_directories(out + "/boundary/.gnuplot-Zz9yY8");
+  WriteText(out + "/boundary/cases.jsonl.tmp.abcdef012345", "{");
+  // Not leftovers: other names, a link named like a staging folder, and its target outside.
+  const std::string outside = dir + "/outside";
+  fs::create_directories(outside);
+  WriteText(outside + "/keep.txt", kPrecious);
+  PlantLink(outside, out + "/.gnuplot-LINK00");
+  WriteText(out + "/notes.tmp.txt", kPrecious);
+  WriteText(out + "/report.json.tmp.0123456789abX", kPrecious);
+  fs::create_directories(out + "/.gnuplot-keep");
+
+  ASSERT_EQ(RunTool(RunArgs(study, out)).exit_code, 0);
+  EXPECT_FALSE(fs::exists(out + "/.gnuplot-a1B2c3"));
+  EXPECT_FALSE(fs::exists(out + "/report.json.tmp.0123456789ab"));
+  EXPECT_FALSE(fs::exists(out + "/boundary/.gnuplot-Zz9yY8"));
+  EXPECT_FALSE(fs::exists(out + "/boundary/cases.jsonl.tmp.abcdef012345"));
+  EXPECT_TRUE(fs::is_symlink(out + "/.gnuplot-LINK00"));
+  EXPECT_EQ(ReadText(outside + "/keep.txt"), kPrecious);
+  EXPECT_EQ(ReadText(out + "/notes.tmp.txt"), kPrecious);
+  EXPECT_EQ(ReadText(out + "/report.json.tmp.0123456789abX"), kPrecious);
+  EXPECT_TRUE(fs::is_directory(out + "/.gnuplot-keep"));
+  EXPECT_TRUE(fs::exists(out + "/report.json"));
 }
 
 // Probe 4: a write that fails (the file-size limit stands in for a full disk) names the file and
