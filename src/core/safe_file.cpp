@@ -11,6 +11,7 @@
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -30,6 +31,12 @@ class Descriptor {
   Descriptor(const Descriptor&) = delete;
   Descriptor& operator=(const Descriptor&) = delete;
   int get() const { return fd_; }
+  /// Hands the descriptor on: it is no longer closed here.
+  int release() {
+    const int fd = fd_;
+    fd_ = -1;
+    return fd;
+  }
 
  private:
   int fd_;
@@ -128,23 +135,66 @@ void TemporaryFile::Commit(bool keep_open) {
   committed_ = true;
 }
 
-std::optional<std::string> ReadRegularFile(const std::string& path) {
+namespace {
+
+/// A descriptor of the regular file `path` for reading and the file's size; fd −1 when nothing
+/// has that name. The caller closes the descriptor.
+std::pair<int, off_t> OpenRegularForReading(const std::string& path) {
   // O_NONBLOCK: opening a FIFO planted under the name must not wait for a writer.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) {
     const int error = errno;
-    if (error == ENOENT) return std::nullopt;
+    if (error == ENOENT) return {-1, 0};
     struct stat st {};
     if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) ThrowSymlink(path);
     throw std::runtime_error(FileError("cannot open", path, error));
   }
-  const Descriptor file(fd);
+  Descriptor file(fd);
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw std::runtime_error(FileError("cannot read", path, errno));
   if (!S_ISREG(st.st_mode)) {
     throw ConfigError(path, "", "is not a regular file (tumbledock reads only its own files here)");
   }
+  return {file.release(), st.st_size};
+}
+
+}  // namespace
+
+std::optional<std::string> ReadRegularFile(const std::string& path) {
+  const int fd = OpenRegularForReading(path).first;
+  if (fd < 0) return std::nullopt;
+  const Descriptor file(fd);
   return ReadAll(fd, path);
+}
+
+std::optional<off_t> ForEachLineOfRegularFile(
+    const std::string& path, const std::function<bool(const std::string&, off_t)>& line) {
+  const auto [fd, size] = OpenRegularForReading(path);
+  if (fd < 0) return std::nullopt;
+  const Descriptor file(fd);
+  std::string block(1 << 20, '\0');
+  std::string pending;     // the line read so far
+  off_t pending_at = 0;    // its first byte
+  off_t read_so_far = 0;
+  for (;;) {
+    const ssize_t got = ::read(fd, block.data(), block.size());
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(FileError("cannot read", path, errno));
+    }
+    if (got == 0) return size;
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(got); ++i) {
+      if (block[i] != '\n') continue;
+      pending.append(block, start, i - start);
+      if (!line(pending, pending_at)) return size;
+      pending.clear();
+      start = i + 1;
+      pending_at = read_so_far + static_cast<off_t>(start);
+    }
+    pending.append(block, start, static_cast<std::size_t>(got) - start);
+    read_so_far += static_cast<off_t>(got);
+  }
 }
 
 void TruncateRegularFile(const std::string& path, off_t size) {

@@ -1,6 +1,7 @@
 // core/safe_file.h and WriteFileAtomically: a planted link is replaced, never written through; a
 // temporary name is never reused; a failed write names the reason and leaves no temporary file;
-// reads inside a folder never leave it.
+// reads inside a folder never leave it; a file read line by line gives every complete line with
+// its offset, across the reader's blocks, and no torn last line.
 #include "core/safe_file.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -81,6 +83,42 @@ TEST(SafeFile, OpeningALinkIsRefusedAsInput) {
   EXPECT_THROW(TruncateRegularFile(dir + "/cases.jsonl", 0), ConfigError);
   EXPECT_EQ(Read(dir + "/target"), "precious");
   EXPECT_FALSE(ReadRegularFile(dir + "/absent").has_value());
+}
+
+TEST(SafeFile, LinesAreReadWithTheirOffsetsAcrossBlocksAndATornTailIsLeftOut) {
+  const std::string dir = Fresh("lines");
+  // Lines longer than the reader's 1 MiB block, short ones and an empty one, then a torn tail.
+  const std::vector<std::string> lines{"a", std::string(1500000, 'b'), "", "ccc",
+                                       std::string(700000, 'd')};
+  std::string text;
+  std::vector<off_t> offsets;
+  for (const std::string& l : lines) {
+    offsets.push_back(static_cast<off_t>(text.size()));
+    text += l + "\n";
+  }
+  Write(dir + "/journal", text + "torn");
+  std::vector<std::string> seen;
+  std::vector<off_t> seen_at;
+  const std::optional<off_t> size =
+      ForEachLineOfRegularFile(dir + "/journal", [&](const std::string& l, off_t at) {
+        seen.push_back(l);
+        seen_at.push_back(at);
+        return true;
+      });
+  ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(*size, static_cast<off_t>(text.size() + 4));
+  EXPECT_EQ(seen, lines);
+  EXPECT_EQ(seen_at, offsets);
+  // Stopped by the callback: nothing after the line it refused.
+  long calls = 0;
+  ForEachLineOfRegularFile(dir + "/journal", [&](const std::string&, off_t) { return ++calls < 2; });
+  EXPECT_EQ(calls, 2);
+  EXPECT_FALSE(ForEachLineOfRegularFile(dir + "/absent", [](const std::string&, off_t) {
+                 return true;
+               }).has_value());
+  fs::create_symlink(dir + "/journal", dir + "/link");
+  EXPECT_THROW(ForEachLineOfRegularFile(dir + "/link", [](const std::string&, off_t) { return true; }),
+               ConfigError);
 }
 
 // The file-size limit stands in for a full disk: write(2) fails with EFBIG once SIGXFSZ is ignored.
