@@ -1,6 +1,6 @@
 // A reduced spherical Monte Carlo (64 cases, 300 s each, H_max = 1 N·m·s) on 1 and on 2 threads in
-// the same run: the 2-thread speed-up of the campaign engine. The engine keeps only records (no
-// trajectories), so memory is flat in N. Outputs go to a temporary folder.
+// the same run: the 2-thread speed-up of the campaign engine. The engine keeps no record after its
+// journal line is written, so memory is flat in N. Outputs go to a temporary folder.
 // 64 cases, not fewer: with 16 the last long case leaves one thread idle and hides the speed-up.
 #include <benchmark/benchmark.h>
 
@@ -39,7 +39,7 @@ void BM_SphericalMonteCarlo(benchmark::State& state) {
   options.study_text = s.resolved.dump();
   for (auto _ : state) {
     const analysis::CampaignRun run = analysis::RunCampaign(sampler, run_case, options);
-    benchmark::DoNotOptimize(run.records.size());
+    benchmark::DoNotOptimize(run.finished);
   }
   state.counters["cases_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * s.campaign.cases), benchmark::Counter::kIsRate);

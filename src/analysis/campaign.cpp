@@ -1,20 +1,19 @@
 #include "analysis/campaign.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
+#include "analysis/case_journal.h"
 #include "analysis/diagnosis_json.h"
 #include "analysis/json_values.h"
 #include "engine/batch.h"
+#include "engine/ranks.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
 #include "core/error.h"
@@ -86,74 +85,26 @@ class Progress {
   long not_ok_ = 0;
 };
 
-/// Reads the journal's complete records; truncates a torn tail so appends start on a new line.
-/// The journal is opened without following a symbolic link (core/safe_file.h): resume continues
-/// it in place, so a link there would have its target truncated and appended to.
-std::vector<CaseRecord> RecoverJournal(const std::string& path) {
-  std::vector<CaseRecord> records;
-  const std::optional<std::string> journal = ReadRegularFile(path);
-  if (!journal) return records;
-  const std::string& text = *journal;
-  std::size_t good_end = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) break;  // no newline: torn last line
-    std::optional<CaseRecord> r = ParseRecord(text.substr(pos, nl - pos));
-    if (!r) break;  // a torn or foreign line: drop it and everything after it
-    records.push_back(std::move(*r));
-    pos = nl + 1;
-    good_end = pos;
-  }
-  if (good_end < text.size()) {
-    TruncateRegularFile(path, static_cast<off_t>(good_end));
-  }
-  return records;
-}
-
 /// A journal written by another study (another seed, other distributions) would pass for this
 /// one's if only the stored study copy were compared (a second run into the same folder replaces
 /// that copy): each record's parameters must be the ones this study draws for its index.
-void CheckRecordsAreThisStudys(const std::vector<CaseRecord>& records, const CaseSampler& sampler,
-                               const std::string& journal_path) {
-  for (const CaseRecord& r : records) {
-    CaseParameters expected;
-    expected.index = r.index;
-    try {
-      expected = sampler.Case(r.index);
-    } catch (const std::exception&) {
-      // A case whose drawing throws was recorded with no parameters (MakeErrorRecord).
-    }
-    const json stored = json::parse(r.line, nullptr, /*allow_exceptions=*/false);
-    if (stored.is_object() && stored["parameters"] == ParametersJson(expected)) continue;
-    throw ConfigError(journal_path, "",
-                      "case " + std::to_string(r.index) + " in the journal has other parameters "
-                      "than this study draws for it, so the journal was written by another study "
-                      "or seed and its cases cannot be mixed; run without --resume, or into a "
-                      "fresh --out folder");
+void CheckRecordIsThisStudys(const CaseRecord& r, const CaseSampler& sampler,
+                             const std::string& journal_path) {
+  CaseParameters expected;
+  expected.index = r.index;
+  try {
+    expected = sampler.Case(r.index);
+  } catch (const std::exception&) {
+    // A case whose drawing throws was recorded with no parameters (MakeErrorRecord).
   }
+  const json stored = json::parse(r.line, nullptr, /*allow_exceptions=*/false);
+  if (stored.is_object() && stored["parameters"] == ParametersJson(expected)) return;
+  throw ConfigError(journal_path, "",
+                    "case " + std::to_string(r.index) + " in the journal has other parameters "
+                    "than this study draws for it, so the journal was written by another study "
+                    "or seed and its cases cannot be mixed; run without --resume, or into a "
+                    "fresh --out folder");
 }
-
-class Journal {
- public:
-  explicit Journal(const std::string& path) : path_(path) {
-    fd_ = OpenNoFollow(path, O_WRONLY | O_APPEND | O_CREAT);
-  }
-  ~Journal() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Journal(const Journal&) = delete;
-  Journal& operator=(const Journal&) = delete;
-  /// One write() per record, then fdatasync: a finished case survives any kill.
-  void Append(const std::string& line) {
-    WriteAll(fd_, line + "\n", path_);
-    if (::fdatasync(fd_) != 0) throw std::runtime_error(FileError("cannot sync", path_, errno));
-  }
-
- private:
-  std::string path_;
-  int fd_ = -1;
-};
 
 }  // namespace
 
@@ -261,6 +212,16 @@ std::optional<CaseRecord> ParseRecord(const std::string& line) {
   }
 }
 
+RecordSource RecordsOf(const std::vector<CaseRecord>& records) {
+  return [&records](const RecordVisitor& visit) {
+    for (const CaseRecord& r : records) visit(r);
+  };
+}
+
+RecordSource CampaignRun::Records() const {
+  return [path = journal](const RecordVisitor& visit) { ForEachJournalRecord(path, visit); };
+}
+
 CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case,
                         const CampaignOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -270,7 +231,7 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   const long total = sampler.design().cases;
 
   CampaignRun run;
-  std::vector<CaseRecord> records;
+  run.journal = journal_path;
   if (options.resume) {
     const std::optional<std::string> stored_text = ReadRegularFile(study_path);
     if (!stored_text) {
@@ -286,31 +247,19 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
                         "form differs from the copy stored here), so its cases cannot be mixed; "
                         "run without --resume, or into a fresh --out folder");
     }
-    for (CaseRecord& r : RecoverJournal(journal_path)) {
-      if (r.index < 0 || r.index >= total) continue;
-      records.push_back(std::move(r));
-    }
-    CheckRecordsAreThisStudys(records, sampler, journal_path);
   } else {
     WriteFileAtomically(study_path, options.study_text + "\n");
-    WriteFileAtomically(journal_path, "");
   }
-  std::vector<char> done(static_cast<std::size_t>(total), 0);
-  std::vector<CaseRecord> unique;
-  for (CaseRecord& r : records) {
-    if (done[static_cast<std::size_t>(r.index)]) continue;  // a duplicate line: keep the first
-    done[static_cast<std::size_t>(r.index)] = 1;
-    unique.push_back(std::move(r));
-  }
-  records = std::move(unique);
-  run.resumed = static_cast<long>(records.size());
+  CaseJournal journal(journal_path, total, options.resume, [&](const CaseRecord& r) {
+    CheckRecordIsThisStudys(r, sampler, journal_path);
+  });
+  run.resumed = journal.Count();
 
   std::vector<long> todo;
   for (long i = 0; i < total; ++i) {
-    if (!done[static_cast<std::size_t>(i)]) todo.push_back(i);
+    if (!journal.Has(i)) todo.push_back(i);
   }
 
-  Journal journal(journal_path);
   Progress progress(options, total, run.resumed);
   std::atomic<bool> stop{false};
   std::exception_ptr journal_error;
@@ -318,16 +267,19 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   const long n_todo = static_cast<long>(todo.size());
   const int threads = std::max(1, options.threads);
 
-  // One slot per case to run; the journal, progress and the stop rule follow each finished case
-  // (serialised by the engine). Every failure of a case becomes its record, so none escapes.
-  std::vector<CaseRecord> finished(static_cast<std::size_t>(n_todo));
-  // Across MPI ranks a finished case is its journal line (engine/batch.h, "Ranks").
+  // One slot per case to run (8 bytes until the case finishes); the journal, progress and the
+  // stop rule follow each finished case (serialised by the engine), which then frees its record.
+  // Every failure of a case becomes its record, so none escapes.
+  std::vector<std::unique_ptr<CaseRecord>> finished(static_cast<std::size_t>(n_todo));
+  // Across MPI ranks a finished case is its journal line (engine/batch.h, "Ranks"), and the batch
+  // sends every slot after the last on_finished: there the records are kept until it returns.
+  const bool keep_records = engine::WorldRanks().Distributed();
   const engine::BatchCodec codec{
-      [&](long k) { return finished[static_cast<std::size_t>(k)].line; },
+      [&](long k) { return finished[static_cast<std::size_t>(k)]->line; },
       [&](long k, const std::string& line) {
         std::optional<CaseRecord> r = ParseRecord(line);
         if (!r) throw InternalError("a case record that does not parse after crossing ranks");
-        finished[static_cast<std::size_t>(k)] = std::move(*r);
+        finished[static_cast<std::size_t>(k)] = std::make_unique<CaseRecord>(std::move(*r));
       }};
   engine::BatchOptions batch;
   batch.threads = threads;
@@ -336,10 +288,10 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   batch.on_finished = [&](long k) {
     if (stop.load()) return;
     try {
-      CaseRecord& record = finished[static_cast<std::size_t>(k)];
-      journal.Append(record.line);
-      progress.Finished(record);
-      records.push_back(record);  // a copy: across MPI ranks the batch sends its slot afterwards
+      std::unique_ptr<CaseRecord>& record = finished[static_cast<std::size_t>(k)];
+      journal.Append(record->index, record->line);
+      progress.Finished(*record);
+      if (!keep_records) record.reset();
       ++ran;
       if (options.stop_after >= 0 && ran >= options.stop_after) stop.store(true);
     } catch (...) {
@@ -350,31 +302,26 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   engine::RunBatch(n_todo, [&](long k) {
     CaseParameters parameters;
     parameters.index = todo[static_cast<std::size_t>(k)];
-    CaseRecord& record = finished[static_cast<std::size_t>(k)];
+    std::unique_ptr<CaseRecord>& record = finished[static_cast<std::size_t>(k)];
     try {
       parameters = sampler.Case(parameters.index);
     } catch (const std::exception& e) {
-      record = MakeErrorRecord(parameters, e.what());
+      record = std::make_unique<CaseRecord>(MakeErrorRecord(parameters, e.what()));
       return;
     } catch (...) {
-      record = MakeErrorRecord(parameters, "unknown exception");
+      record = std::make_unique<CaseRecord>(MakeErrorRecord(parameters, "unknown exception"));
       return;
     }
-    record = EvaluateCase(parameters, run_case);
+    record = std::make_unique<CaseRecord>(EvaluateCase(parameters, run_case));
   }, batch);
   if (journal_error) std::rethrow_exception(journal_error);
+  finished.clear();
 
-  std::sort(records.begin(), records.end(),
-            [](const CaseRecord& a, const CaseRecord& b) { return a.index < b.index; });
   run.ran = ran;
-  run.complete = static_cast<long>(records.size()) == total;
-  if (run.complete) {
-    // Index order on disk: the same bytes for any thread count or interruption history.
-    std::string text;
-    for (const CaseRecord& r : records) text += r.line + "\n";
-    WriteFileAtomically(journal_path, text);
-  }
-  run.records = std::move(records);
+  run.finished = journal.Count();
+  run.complete = run.finished == total;
+  // Index order on disk: the same bytes for any thread count or interruption history.
+  if (run.complete) journal.RewriteInIndexOrder();
   run.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;

@@ -1,7 +1,8 @@
 #pragma once
 /// A campaign: runs the cases of a CampaignDesign as one batch on the evaluation engine
-/// (engine/batch.h, its threads), streams each finished case to a journal (DIR/cases.jsonl),
-/// resumes an interrupted campaign and keeps the records for the statistics.
+/// (engine/batch.h, its threads), streams each finished case to a journal (DIR/cases.jsonl,
+/// analysis/case_journal.h), resumes an interrupted campaign; the statistics and the report read
+/// the records back from the journal, streamed.
 ///
 /// Layering: a campaign knows nothing of study files. The caller supplies a CaseFunction (the
 /// app: scenario::RunCaseAt, the case's parameters applied to a copy of the base simulation);
@@ -17,7 +18,12 @@
 /// one torn last line; resume drops a line that does not parse (and anything after it) and runs
 /// the missing cases only. The resolved study is stored as DIR/campaign_study.json; resuming
 /// with a different study is refused (ConfigError, exit 2). Without resume, the folder's journal
-/// is started afresh. Memory: one record (≈ 1–2 kB of JSON) per case, never a trajectory.
+/// is started afresh.
+///
+/// Memory is flat in the number of cases (issue 19): a record (≈ 1.5 kB of JSON) lives from its
+/// case's end until its line is appended to the journal, then is freed; what is kept per case is
+/// the journal's offset and length of its line (12 bytes). Across MPI ranks (engine/batch.h) the
+/// engine gathers every slot on every rank, so there the records live until the batch ends.
 ///
 /// Failure policy: every exception a case throws is caught inside the parallel region and becomes
 /// a record with status "error" and the exception's message; numerical outcomes (no stabilising
@@ -78,6 +84,15 @@ std::vector<CaseRecord> EvaluateCases(const std::vector<CaseParameters>& cases,
 /// Parses a journal line; nullopt when it is torn or not a record.
 std::optional<CaseRecord> ParseRecord(const std::string& line);
 
+/// Receives records one at a time.
+using RecordVisitor = std::function<void(const CaseRecord&)>;
+/// Passes every record of a campaign, in case-index order, to the visitor; may be called more
+/// than once (the statistics read the records twice). A campaign's records come from its journal
+/// (CampaignRun::Records, streamed); records in memory (tests, EvaluateCases) from RecordsOf.
+using RecordSource = std::function<void(const RecordVisitor&)>;
+/// The records of `records` (sorted by index), which must outlive the source.
+RecordSource RecordsOf(const std::vector<CaseRecord>& records);
+
 struct CampaignOptions {
   std::string directory;       ///< output folder (created by the caller)
   int threads = 1;             ///< engine threads (≥ 1)
@@ -88,11 +103,15 @@ struct CampaignOptions {
 };
 
 struct CampaignRun {
-  std::vector<CaseRecord> records;  ///< every finished case, sorted by index
-  long resumed = 0;                 ///< cases found in the journal
-  long ran = 0;                     ///< cases run now
-  bool complete = false;            ///< every case of the design has a record
-  double wall_time = 0.0;           ///< of this invocation [s]
+  std::string journal;     ///< DIR/cases.jsonl: every finished case (index order when complete)
+  long finished = 0;       ///< cases with a record (resumed + ran)
+  long resumed = 0;        ///< cases found in the journal
+  long ran = 0;            ///< cases run now
+  bool complete = false;   ///< every case of the design has a record
+  double wall_time = 0.0;  ///< of this invocation [s]
+  /// The records, read back from the journal streamed (one in memory at a time); in index order
+  /// once the campaign is complete. A line that is not a record throws std::runtime_error.
+  RecordSource Records() const;
 };
 
 inline constexpr const char kJournalFile[] = "cases.jsonl";

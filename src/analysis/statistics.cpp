@@ -4,6 +4,8 @@
 #include <boost/math/distributions/beta.hpp>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <string>
 #include <tuple>
 
 #include "analysis/diagnosis_json.h"
@@ -43,40 +45,75 @@ double Quantile(const std::vector<double>& sorted, double p) {
   return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
+void TwoPassCorrelation::AddToMeans(double x, double y) {
+  ++n_;
+  mean_x_ += x;
+  mean_y_ += y;
+}
+
+void TwoPassCorrelation::EndMeans() {
+  mean_x_ /= static_cast<double>(n_);
+  mean_y_ /= static_cast<double>(n_);
+}
+
+void TwoPassCorrelation::AddDeviations(double x, double y) {
+  sxx_ += (x - mean_x_) * (x - mean_x_);
+  syy_ += (y - mean_y_) * (y - mean_y_);
+  sxy_ += (x - mean_x_) * (y - mean_y_);
+}
+
+std::optional<double> TwoPassCorrelation::Value() const {
+  if (n_ < 2 || sxx_ <= 0.0 || syy_ <= 0.0) return std::nullopt;
+  return sxy_ / std::sqrt(sxx_ * syy_);
+}
+
 std::optional<double> Correlation(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = x.size();
   if (n < 2 || y.size() != n) return std::nullopt;
-  double mx = 0.0;
-  double my = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    mx += x[i];
-    my += y[i];
-  }
-  mx /= static_cast<double>(n);
-  my /= static_cast<double>(n);
-  double sxx = 0.0;
-  double syy = 0.0;
-  double sxy = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sxx += (x[i] - mx) * (x[i] - mx);
-    syy += (y[i] - my) * (y[i] - my);
-    sxy += (x[i] - mx) * (y[i] - my);
-  }
-  if (sxx <= 0.0 || syy <= 0.0) return std::nullopt;
-  return sxy / std::sqrt(sxx * syy);
+  TwoPassCorrelation c;
+  for (std::size_t i = 0; i < n; ++i) c.AddToMeans(x[i], y[i]);
+  c.EndMeans();
+  for (std::size_t i = 0; i < n; ++i) c.AddDeviations(x[i], y[i]);
+  return c.Value();
 }
 
+namespace {
+
+/// Calls f(name, value) for each scalar component of a record's parameters ("name" or
+/// "name[k]" for vectors), in the record's order.
+template <typename F>
+void ForEachComponent(const CaseRecord& r, F&& f) {
+  for (const NamedValue& v : r.parameters) {
+    for (std::size_t k = 0; k < v.value.size(); ++k) {
+      f(v.value.size() == 1 ? v.name : v.name + "[" + std::to_string(k) + "]", v.value[k]);
+    }
+  }
+}
+
+}  // namespace
+
 json Summarise(const std::vector<CaseRecord>& records, long planned) {
+  return Summarise(RecordsOf(records), planned);
+}
+
+json Summarise(const RecordSource& records, long planned) {
   json counts = json::object();
+  long n = 0;
   long feasible = 0;
   long captured = 0;
   long saturated = 0;
-  std::vector<double> peaks;
-  const CaseRecord* worst = nullptr;
+  std::vector<double> peaks;  // the one thing kept per case: 8 bytes
+  // Worst so far: its ordering key and its line (a copy only when it changes).
+  std::optional<std::tuple<double, bool, bool>> worst_key;
+  std::string worst_line;
   // Why the cases that did not capture did not (sim/run_diagnosis.h reasons).
   std::map<std::string, long> reasons;
   long not_captured = 0;
-  for (const CaseRecord& r : records) {
+  // Correlation of the peak with each varied component (cases with metrics, index order): the
+  // means in this first pass, the deviations in a second one.
+  std::map<std::string, TwoPassCorrelation> correlations;
+  records([&](const CaseRecord& r) {
+    ++n;
     if (!r.captured) {
       ++not_captured;
       ++reasons[r.status == "error"            ? std::string("error")
@@ -92,13 +129,25 @@ json Summarise(const std::vector<CaseRecord>& records, long planned) {
       // Worst: the largest peak; among equal peaks (saturated cases all sit at H_max) an
       // infeasible case before a feasible one, a missed capture before a capture; then the
       // lowest index.
-      auto key = [](const CaseRecord& c) {
-        return std::make_tuple(c.peak_wheel_momentum, !c.Feasible(), !c.captured);
-      };
-      if (worst == nullptr || key(r) > key(*worst)) worst = &r;
+      const auto key = std::make_tuple(r.peak_wheel_momentum, !r.Feasible(), !r.captured);
+      if (!worst_key || key > *worst_key) {
+        worst_key = key;
+        worst_line = r.line;
+      }
+      ForEachComponent(r, [&](const std::string& name, double x) {
+        correlations[name].AddToMeans(x, r.peak_wheel_momentum);
+      });
     }
+  });
+  if (!correlations.empty()) {
+    for (auto& [name, c] : correlations) c.EndMeans();
+    records([&](const CaseRecord& r) {
+      if (!r.has_metrics) return;
+      ForEachComponent(r, [&](const std::string& name, double x) {
+        correlations.at(name).AddDeviations(x, r.peak_wheel_momentum);
+      });
+    });
   }
-  const long n = static_cast<long>(records.size());
   const ProportionInterval p = ClopperPearson(feasible, n, kAlpha);
 
   json quantiles = json::object();
@@ -116,27 +165,11 @@ json Summarise(const std::vector<CaseRecord>& records, long planned) {
     mean = sum / static_cast<double>(peaks.size());
   }
 
-  // Correlation of the peak with each varied component (cases with metrics, index order).
-  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> columns;
-  for (const CaseRecord& r : records) {
-    if (!r.has_metrics) continue;
-    for (const NamedValue& v : r.parameters) {
-      for (std::size_t k = 0; k < v.value.size(); ++k) {
-        const std::string name =
-            v.value.size() == 1 ? v.name : v.name + "[" + std::to_string(k) + "]";
-        columns[name].first.push_back(v.value[k]);
-        columns[name].second.push_back(r.peak_wheel_momentum);
-      }
-    }
-  }
   json correlation = json::object();
-  for (const auto& [name, xy] : columns) {
-    const std::optional<double> c = Correlation(xy.first, xy.second);
-    correlation[name] = ValueOrNull(c);
-  }
+  for (const auto& [name, c] : correlations) correlation[name] = ValueOrNull(c.Value());
 
   json worst_json = nullptr;
-  if (worst != nullptr) worst_json = json::parse(worst->line);
+  if (worst_key) worst_json = json::parse(worst_line);
 
   return json{
       {"planned_cases", planned},

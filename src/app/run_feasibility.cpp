@@ -58,9 +58,9 @@ std::vector<EvidenceRecord> Absorb(const scenario::SimulationRun& run, PartOutco
 std::vector<EvidenceRecord> Absorb(const analysis::CampaignRun& run, PartOutcome* p,
                                    Composition* c) {
   std::vector<EvidenceRecord> records;
-  for (const analysis::CaseRecord& r : run.records) {
+  run.Records()([&](const analysis::CaseRecord& r) {
     records.push_back(feasibility::FromCampaignRecord(json::parse(r.line), p->name, c->box_envelope));
-  }
+  });
   p->quality = feasibility::CampaignQuality(run, c->study.campaign.cases, records, p->name);
   if (c->study.resolved.contains("search")) {
     const std::vector<const EvidenceRecord*> in_set =

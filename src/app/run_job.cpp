@@ -31,7 +31,7 @@ std::string Summary(const study::CampaignJob&, const analysis::CampaignRun& run,
   const json& f = r["summary"]["feasible_fraction"];
   const json& q = r["summary"]["peak_wheel_momentum"]["quantiles"];
   std::ostringstream o;
-  o << run.records.size() << " cases (" << run.resumed << " resumed, " << run.ran << " run in "
+  o << run.finished << " cases (" << run.resumed << " resumed, " << run.ran << " run in "
     << run.wall_time << " s), feasible " << f["estimate"].get<double>() << " ["
     << f["lower_95"].get<double>() << ", " << f["upper_95"].get<double>() << "]";
   if (q.contains("p50")) {
@@ -193,7 +193,7 @@ analysis::CampaignRun Run(const study::CampaignJob& job, const RunContext& c) {
   };
   analysis::CampaignRun run = analysis::RunCampaign(sampler, run_case, o);
   if (!run.complete) {
-    std::cerr << c.label << ": stopped with " << run.records.size() << " of " << job.campaign.cases
+    std::cerr << c.label << ": stopped with " << run.finished << " of " << job.campaign.cases
               << " cases in " << (fs::path(c.directory) / analysis::kJournalFile).string()
               << "; continue with --resume\n";
   }

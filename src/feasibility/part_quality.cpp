@@ -43,7 +43,7 @@ PartQuality CampaignQuality(const analysis::CampaignRun& run, long planned,
                             const std::string& source) {
   PartQuality q = WithNumericalFailures(evidence, source);
   // The report's summary (analysis/statistics.h), so the gate judges the interval it shows.
-  const nlohmann::json summary = analysis::Summarise(run.records, planned);
+  const nlohmann::json summary = analysis::Summarise(run.Records(), planned);
   const nlohmann::json& f = summary["feasible_fraction"];
   CheckCampaign(f.value("lower_95", 0.0), f.value("upper_95", 1.0),
                 summary.value("finished_cases", 0L), &q);

@@ -8,12 +8,16 @@
 
 #include "analysis/statistics.h"
 #include "core/atomic_file.h"
+#include "core/safe_file.h"
 #include "report/gnuplot.h"
 
 namespace tumbledock::report {
 namespace {
 
 using nlohmann::json;
+
+/// Bytes of campaign_cases.dat gathered before each write: few system calls, bounded memory.
+constexpr std::size_t kDataBlock = 1 << 20;
 
 /// The value of component `k` of parameter `name` in a record (NaN when absent).
 double Component(const analysis::CaseRecord& r, const std::string& name, std::size_t k) {
@@ -72,23 +76,31 @@ std::vector<std::string> VariedComponents(const analysis::CampaignDesign& design
 
 std::vector<std::string> PlotCampaign(const std::string& directory, const std::string& title,
                                       const analysis::CampaignDesign& design,
-                                      const std::vector<analysis::CaseRecord>& records,
+                                      const analysis::RecordSource& records,
                                       std::string* warning) {
   const std::vector<ComponentRef> components = Components(design);
-  // Columns: 1 index, 2 feasible, 3 peak |h_w|, 4 H_max, 5.. varied components.
-  std::ostringstream dat;
-  dat << "# index feasible peak_wheel_momentum_Nms wheel_momentum_max_Nms";
-  for (const ComponentRef& c : components) dat << " " << c.label;
-  dat << "\n";
-  for (const analysis::CaseRecord& r : records) {
-    dat << r.index << " " << (r.Feasible() ? 1 : 0) << " "
-        << Num(r.has_metrics ? r.peak_wheel_momentum : std::nan("")) << " "
-        << Num(r.wheel_momentum_limit ? *r.wheel_momentum_limit : std::nan(""));
-    for (const ComponentRef& c : components) dat << " " << Num(Component(r, c.name, c.k));
-    dat << "\n";
-  }
   const std::filesystem::path dir(directory);
-  WriteFileAtomically((dir / "campaign_cases.dat").string(), dat.str());
+  // Columns: 1 index, 2 feasible, 3 peak |h_w|, 4 H_max, 5.. varied components. Streamed to the
+  // file in blocks (atomically: a temporary file renamed at the end), one row in memory at a time.
+  {
+    TemporaryFile file((dir / "campaign_cases.dat").string());
+    std::string block = "# index feasible peak_wheel_momentum_Nms wheel_momentum_max_Nms";
+    for (const ComponentRef& c : components) block += " " + c.label;
+    block += "\n";
+    records([&](const analysis::CaseRecord& r) {
+      block += std::to_string(r.index) + " " + (r.Feasible() ? "1" : "0") + " " +
+               Num(r.has_metrics ? r.peak_wheel_momentum : std::nan("")) + " " +
+               Num(r.wheel_momentum_limit ? *r.wheel_momentum_limit : std::nan(""));
+      for (const ComponentRef& c : components) block += " " + Num(Component(r, c.name, c.k));
+      block += "\n";
+      if (block.size() >= kDataBlock) {
+        file.Write(block);
+        block.clear();
+      }
+    });
+    file.Write(block);
+    file.Commit();
+  }
 
   const std::string feasible_points =
       "'campaign_cases.dat' using %X%:($2 == 1 ? $3 : NaN) with points pt 7 ps 0.8 lc rgb "
@@ -154,17 +166,18 @@ std::vector<std::string> PlotCampaign(const std::string& directory, const std::s
 
 json CampaignResultJson(const analysis::CampaignDesign& design, const analysis::CampaignRun& run,
                         const json& files) {
-  json summary = analysis::Summarise(run.records, design.cases);
+  json summary = analysis::Summarise(run.Records(), design.cases);
   if (design.kind == analysis::CampaignKind::kSweep) {
+    // A sweep's grid is small; its curve is part of the report, one point a case.
     json curve = json::array();
-    for (const analysis::CaseRecord& r : run.records) {
+    run.Records()([&](const analysis::CaseRecord& r) {
       json point = json::object();
       for (const scenario::NamedValue& v : r.parameters) point[v.name] = v.value.at(0);
       point["peak_wheel_momentum"] = r.has_metrics ? json(r.peak_wheel_momentum) : json(nullptr);
       point["status"] = r.status;
       point["feasible"] = r.Feasible();
       curve.push_back(point);
-    }
+    });
     summary["sweep_curve"] = curve;
   }
   const json campaign{
@@ -194,7 +207,7 @@ Written WriteOutputs(const OutputTarget& target, const study::CampaignJob& job,
                        {"plot_data", "campaign_cases.dat"}};
   Written out;
   for (const std::string& f :
-       PlotCampaign(target.directory, target.title, job.campaign, outcome.records, &out.warning)) {
+       PlotCampaign(target.directory, target.title, job.campaign, outcome.Records(), &out.warning)) {
     files[std::filesystem::path(f).stem().string()] = f;
   }
   out.result = CampaignResultJson(job.campaign, outcome, files);

@@ -17,10 +17,11 @@ namespace tumbledock::report {
 /// The varied scalar components of a design ("name" or "name[k]" for vectors), in order.
 std::vector<std::string> VariedComponents(const analysis::CampaignDesign& design);
 
-/// Writes campaign_cases.dat and campaign_plots.gp and runs gnuplot; returns the PNGs written.
+/// Writes campaign_cases.dat (one row a record, streamed: `records` is read once) and
+/// campaign_plots.gp and runs gnuplot; returns the PNGs written.
 std::vector<std::string> PlotCampaign(const std::string& directory, const std::string& title,
                                       const analysis::CampaignDesign& design,
-                                      const std::vector<analysis::CaseRecord>& records,
+                                      const analysis::RecordSource& records,
                                       std::string* warning);
 
 /// The `result` object of a campaign report (schemas/report.schema.json, campaign_result).

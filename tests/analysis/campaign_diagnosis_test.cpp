@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "analysis/campaign.h"
 #include "analysis/statistics.h"
@@ -59,8 +60,11 @@ TEST(CampaignDiagnosis, SummaryCountsTheNonCapturingCasesByReason) {
   const CampaignRun run = RunCampaign(CaseSampler(design), NominalWithThrustLimit, options);
   ASSERT_TRUE(run.complete);
 
+  std::vector<CaseRecord> records;
+  run.Records()([&](const CaseRecord& r) { records.push_back(r); });
+  ASSERT_EQ(static_cast<long>(records.size()), kCases);
   long limited = 0;
-  for (const CaseRecord& r : run.records) {
+  for (const CaseRecord& r : records) {
     const bool is_limited = r.parameters.at(0).value.at(0) < kLimitedBelow;
     limited += is_limited ? 1 : 0;
     EXPECT_EQ(r.captured, !is_limited) << r.line;
@@ -76,7 +80,7 @@ TEST(CampaignDiagnosis, SummaryCountsTheNonCapturingCasesByReason) {
   ASSERT_GT(limited, 0);
   ASSERT_LT(limited, kCases);
 
-  const json s = Summarise(run.records, kCases);
+  const json s = Summarise(run.Records(), kCases);
   std::printf("reason_counts %s\nreason_text: %s\n", s["reason_counts"].dump().c_str(),
               s["reason_text"].get<std::string>().c_str());
   EXPECT_EQ(s["not_captured"].get<long>(), limited);

@@ -13,7 +13,7 @@ set_tests_properties(architecture_layers_rejects_upward_include_test PROPERTIES
 add_test(NAME architecture_outputs_test
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} "-DLAYERS=${TUMBLEDOCK_LAYERS}"
           -DFILES_FROM=report -DCONSOLE_FROM=app
-          "-DJOURNALS=core/atomic_file.cpp;core/atomic_file.h;core/safe_file.cpp;core/safe_file.h;analysis/campaign.cpp"
+          "-DJOURNALS=core/atomic_file.cpp;core/atomic_file.h;core/safe_file.cpp;core/safe_file.h;analysis/campaign.cpp;analysis/case_journal.cpp"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs.cmake)
 # The check can fail: a low layer that writes a file must be rejected.
 add_test(NAME architecture_outputs_rejects_a_low_writer_test
