@@ -30,9 +30,12 @@ std::string Summary(const study::SimulationJob&, const scenario::SimulationRun& 
 std::string Summary(const study::CampaignJob&, const analysis::CampaignRun& run, const json& r) {
   const json& f = r["summary"]["feasible_fraction"];
   const json& q = r["summary"]["peak_wheel_momentum"]["quantiles"];
+  const json& rate = r["campaign"]["cases_per_second"];
   std::ostringstream o;
   o << run.finished << " cases (" << run.resumed << " resumed, " << run.ran << " run in "
-    << run.wall_time << " s), feasible " << f["estimate"].get<double>() << " ["
+    << run.wall_time << " s";
+  if (rate.is_number()) o << ", " << rate.get<double>() << " cases/s";
+  o << "), feasible " << f["estimate"].get<double>() << " ["
     << f["lower_95"].get<double>() << ", " << f["upper_95"].get<double>() << "]";
   if (q.contains("p50")) {
     o << ", peak wheel momentum median " << q["p50"].get<double>() << " max "

@@ -1,7 +1,8 @@
 // Campaigns run as a user runs them (the built executable, real SDRE dockings, kept SMALL: 60 s
 // simulated per case): byte-identical cases.jsonl for 1 and 2 threads, a kill -9 and a stop
 // resumed to the uninterrupted report, rerun of a case equal to its record, numerically failing
-// cases recorded, bad campaign sections refused with exit 2 and their JSON pointer.
+// cases recorded, bad campaign sections refused with exit 2 and their JSON pointer, the throughput
+// in the closing line and the report.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -65,6 +66,20 @@ TEST(CampaignCli, OneAndTwoThreadsGiveByteIdenticalCasesAndSummary) {
   EXPECT_EQ(a, ReadText(dir + "/t2/cases.jsonl"));
   EXPECT_EQ(ReportResult(dir + "/t1")["summary"].dump(), ReportResult(dir + "/t2")["summary"].dump());
   EXPECT_TRUE(fs::exists(dir + "/t1/peak_wheel_momentum_cases.png"));
+}
+
+TEST(CampaignCli, TheClosingLineAndTheReportGiveTheThroughput) {
+  const std::string dir = FreshDir("mc-throughput");
+  const std::string path = WriteStudy(dir, SmallMonteCarlo(2), "study");
+  const ToolResult r = RunTool("run '" + path + "' --threads 2 --out '" + dir + "/out'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double rate = ReportResult(dir + "/out")["campaign"]["cases_per_second"].get<double>();
+  EXPECT_GT(rate, 0.0);
+  // The closing line (not a progress line: those count "k / n cases") ends its run with the rate.
+  const std::size_t at = r.output.find("small-mc: 2 cases (0 resumed, 2 run in ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string line = r.output.substr(at, r.output.find('\n', at) - at);
+  EXPECT_NE(line.find(" cases/s), feasible "), std::string::npos) << line;
 }
 
 TEST(CampaignCli, StopAndKillThenResumeEndWithTheUninterruptedReport) {
