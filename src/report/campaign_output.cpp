@@ -59,6 +59,12 @@ std::string Safe(const std::string& label) {
   return s;
 }
 
+/// " text" appended (piece by piece: GCC 12 warns falsely on `" " + std::string` in a loop).
+void AppendColumn(std::string* row, const std::string& text) {
+  row->push_back(' ');
+  row->append(text);
+}
+
 std::string Num(double v) {
   if (!std::isfinite(v)) return "NaN";
   std::ostringstream s;
@@ -85,13 +91,14 @@ std::vector<std::string> PlotCampaign(const std::string& directory, const std::s
   {
     TemporaryFile file((dir / "campaign_cases.dat").string());
     std::string block = "# index feasible peak_wheel_momentum_Nms wheel_momentum_max_Nms";
-    for (const ComponentRef& c : components) block += " " + c.label;
+    for (const ComponentRef& c : components) AppendColumn(&block, c.label);
     block += "\n";
     records([&](const analysis::CaseRecord& r) {
-      block += std::to_string(r.index) + " " + (r.Feasible() ? "1" : "0") + " " +
-               Num(r.has_metrics ? r.peak_wheel_momentum : std::nan("")) + " " +
-               Num(r.wheel_momentum_limit ? *r.wheel_momentum_limit : std::nan(""));
-      for (const ComponentRef& c : components) block += " " + Num(Component(r, c.name, c.k));
+      block += std::to_string(r.index);
+      AppendColumn(&block, r.Feasible() ? "1" : "0");
+      AppendColumn(&block, Num(r.has_metrics ? r.peak_wheel_momentum : std::nan("")));
+      AppendColumn(&block, Num(r.wheel_momentum_limit ? *r.wheel_momentum_limit : std::nan("")));
+      for (const ComponentRef& c : components) AppendColumn(&block, Num(Component(r, c.name, c.k)));
       block += "\n";
       if (block.size() >= kDataBlock) {
         file.Write(block);
