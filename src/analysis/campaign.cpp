@@ -316,6 +316,7 @@ CampaignRun RunCampaign(const CaseSampler& sampler, const CaseFunction& run_case
   }, batch);
   if (journal_error) std::rethrow_exception(journal_error);
   finished.clear();
+  journal.Sync();  // every finished case on disk before the campaign reports (or stops)
 
   run.ran = ran;
   run.finished = journal.Count();

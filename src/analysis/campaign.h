@@ -13,9 +13,9 @@
 /// any thread count and completion order. When the campaign completes, cases.jsonl is rewritten
 /// in index order (atomically), so the file itself is identical too.
 ///
-/// Crash safety: each record is one line, appended with a single write() and fdatasync()'d
-/// before the next, under a lock. A kill (even -9) leaves every finished case on disk and at most
-/// one torn last line; resume drops a line that does not parse (and anything after it) and runs
+/// Crash safety: each record is one line, appended with a single write() under a lock and
+/// fdatasync()'d within 100 ms (analysis/case_journal.h). A kill (even -9) leaves every finished
+/// case on disk and at most one torn last line; resume drops a line that does not parse (and anything after it) and runs
 /// the missing cases only. The resolved study is stored as DIR/campaign_study.json; resuming
 /// with a different study is refused (ConfigError, exit 2). Without resume, the folder's journal
 /// is started afresh.

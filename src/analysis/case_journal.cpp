@@ -61,6 +61,7 @@ CaseJournal::CaseJournal(const std::string& path, long total_cases, bool resume,
   // O_RDWR: the rewrite reads the lines back through the same descriptor.
   fd_ = OpenNoFollow(path_, O_RDWR | O_APPEND | O_CREAT);
   size_ = good_end;
+  synced_at_ = std::chrono::steady_clock::now();
 }
 
 CaseJournal::~CaseJournal() {
@@ -77,11 +78,20 @@ void CaseJournal::Append(long index, const std::string& line) {
     throw InternalError("a campaign record of " + std::to_string(line.size()) + " bytes");
   }
   WriteAll(fd_, line + "\n", path_);
-  if (::fdatasync(fd_) != 0) throw std::runtime_error(FileError("cannot sync", path_, errno));
+  unsynced_ = true;
+  if (std::chrono::steady_clock::now() - synced_at_ >= kSyncInterval) Sync();
   offset_[k] = size_;
   length_[k] = static_cast<std::uint32_t>(line.size());
   size_ += static_cast<off_t>(line.size()) + 1;
   ++count_;
+}
+
+void CaseJournal::Sync() {
+  if (unsynced_ && ::fdatasync(fd_) != 0) {
+    throw std::runtime_error(FileError("cannot sync", path_, errno));
+  }
+  unsynced_ = false;
+  synced_at_ = std::chrono::steady_clock::now();
 }
 
 void CaseJournal::RewriteInIndexOrder() {
