@@ -8,7 +8,7 @@
 /// finished case in the file (the kernel holds it) and at most one torn last line. The file is
 /// fdatasync()'d at most every kSyncInterval and once more before the campaign returns, so a power
 /// loss can take the cases of the last interval (resume runs them again). A sync per record cost
-/// 0.4 ms on the quiet machine and 2–4 ms when another job used its disk, under the engine's
+/// 0.4 ms on the quiet machine and ≈ 2 ms more when another job used its disk, under the engine's
 /// serialised observer: the campaign ran at the disk's pace (docs/performance.md). Resume keeps
 /// the complete records up to the first line that does not parse and truncates the rest.
 /// Files are opened without following a symbolic link (core/safe_file.h): resume continues the
