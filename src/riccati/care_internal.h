@@ -87,8 +87,10 @@ const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, 
   thread_local std::size_t next = 0;
   for (const Remembered& m : memo) {
     if (m.used && SameBits(m.B, B) && SameBits(m.Q, Q) && SameBits(m.R, R)) {
-      G = m.G;
-      Q_sym = m.Q_sym;
+      if (m.why == nullptr) {
+        G = m.G;
+        Q_sym = m.Q_sym;
+      }
       return m.why;
     }
   }
@@ -98,8 +100,10 @@ const char* PrepareCare(const MatN<N>& A, const Eigen::Matrix<double, N, M>& B, 
   m.B = B;
   m.Q = Q;
   m.R = R;
-  m.G = G;
-  m.Q_sym = Q_sym;
+  if (why == nullptr) {  // G and Q_sym are not formed for an invalid input
+    m.G = G;
+    m.Q_sym = Q_sym;
+  }
   m.why = why;
   m.used = true;
   return why;
