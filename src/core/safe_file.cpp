@@ -58,17 +58,22 @@ std::string RandomSuffix() {
   return text;
 }
 
+/// One read(2) of up to `size` bytes, retried on EINTR; 0 at the end of the file.
+std::size_t ReadSome(int fd, char* data, std::size_t size, const std::string& path) {
+  for (;;) {
+    const ssize_t n = ::read(fd, data, size);
+    if (n >= 0) return static_cast<std::size_t>(n);
+    if (errno != EINTR) throw std::runtime_error(FileError("cannot read", path, errno));
+  }
+}
+
 std::string ReadAll(int fd, const std::string& path) {
   std::string text;
   std::vector<char> buffer(1 << 16);
   for (;;) {
-    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(FileError("cannot read", path, errno));
-    }
+    const std::size_t n = ReadSome(fd, buffer.data(), buffer.size(), path);
     if (n == 0) return text;
-    text.append(buffer.data(), static_cast<std::size_t>(n));
+    text.append(buffer.data(), n);
   }
 }
 
@@ -168,7 +173,8 @@ std::optional<std::string> ReadRegularFile(const std::string& path) {
 }
 
 std::optional<off_t> ForEachLineOfRegularFile(
-    const std::string& path, const std::function<bool(const std::string&, off_t)>& line) {
+    const std::string& path, const std::function<bool(const std::string&, off_t)>& line,
+    std::string* unterminated) {
   const auto [fd, size] = OpenRegularForReading(path);
   if (fd < 0) return std::nullopt;
   const Descriptor file(fd);
@@ -177,14 +183,13 @@ std::optional<off_t> ForEachLineOfRegularFile(
   off_t pending_at = 0;    // its first byte
   off_t read_so_far = 0;
   for (;;) {
-    const ssize_t got = ::read(fd, block.data(), block.size());
-    if (got < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(FileError("cannot read", path, errno));
+    const std::size_t got = ReadSome(fd, block.data(), block.size(), path);
+    if (got == 0) {
+      if (unterminated != nullptr) *unterminated = std::move(pending);
+      return size;
     }
-    if (got == 0) return size;
     std::size_t start = 0;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(got); ++i) {
+    for (std::size_t i = 0; i < got; ++i) {
       if (block[i] != '\n') continue;
       pending.append(block, start, i - start);
       if (!line(pending, pending_at)) return size;
@@ -192,7 +197,7 @@ std::optional<off_t> ForEachLineOfRegularFile(
       start = i + 1;
       pending_at = read_so_far + static_cast<off_t>(start);
     }
-    pending.append(block, start, static_cast<std::size_t>(got) - start);
+    pending.append(block, start, got - start);
     read_so_far += static_cast<off_t>(got);
   }
 }

@@ -62,10 +62,13 @@ std::optional<std::string> ReadRegularFile(const std::string& path);
 /// Reads the regular file `path` (opened as ReadRegularFile opens it) in 1 MiB blocks and calls
 /// line(text, offset) for each line that ends in a newline (text without it; offset: its first
 /// byte), until line returns false. Memory: one block and one line, whatever the file's size (a
-/// campaign journal of 10⁵ cases is ≈ 150 MB). A last line without its newline is not passed.
+/// campaign journal of 10⁵ cases is ≈ 150 MB). A last line without its newline is not passed;
+/// it is put in `unterminated` when given (empty when there is none; untouched when line stopped
+/// the reading).
 /// Returns the file's size when opened, or nullopt when nothing has that name.
 std::optional<off_t> ForEachLineOfRegularFile(
-    const std::string& path, const std::function<bool(const std::string& text, off_t offset)>& line);
+    const std::string& path, const std::function<bool(const std::string& text, off_t offset)>& line,
+    std::string* unterminated = nullptr);
 
 /// Shortens the regular file `path` to `size` bytes through a descriptor opened with O_NOFOLLOW.
 void TruncateRegularFile(const std::string& path, off_t size);

@@ -1,8 +1,5 @@
 #include "tabular/journal_table.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <filesystem>
 #include <stdexcept>
@@ -16,37 +13,21 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-/// Reads `path` in 1 MiB blocks and calls line(text, has_newline) for each line.
+/// Calls line(text, has_newline, number) for each line of the regular file `path`, streamed
+/// (core/safe_file.h), the last one without its newline too.
 void ForEachLine(const std::string& path,
                  const std::function<void(const std::string&, bool, long)>& line) {
-  const int fd = OpenNoFollow(path, O_RDONLY);
-  std::string pending;
-  std::string block(1 << 20, '\0');
   long number = 0;
-  try {
-    for (;;) {
-      const ssize_t got = ::read(fd, block.data(), block.size());
-      if (got < 0) {
-        if (errno == EINTR) continue;
-        throw std::runtime_error(FileError("cannot read", path, errno));
-      }
-      if (got == 0) break;
-      std::size_t start = 0;
-      for (std::size_t i = 0; i < static_cast<std::size_t>(got); ++i) {
-        if (block[i] != '\n') continue;
-        pending.append(block, start, i - start);
-        line(pending, true, ++number);
-        pending.clear();
-        start = i + 1;
-      }
-      pending.append(block, start, static_cast<std::size_t>(got) - start);
-    }
-    if (!pending.empty()) line(pending, false, ++number);
-  } catch (...) {
-    ::close(fd);
-    throw;
-  }
-  ::close(fd);
+  std::string tail;
+  const std::optional<off_t> size = ForEachLineOfRegularFile(
+      path,
+      [&](const std::string& text, off_t) {
+        line(text, true, ++number);
+        return true;
+      },
+      &tail);
+  if (!size) throw std::runtime_error(FileError("cannot open", path, ENOENT));
+  if (!tail.empty()) line(tail, false, ++number);
 }
 
 }  // namespace

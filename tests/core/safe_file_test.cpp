@@ -99,20 +99,27 @@ TEST(SafeFile, LinesAreReadWithTheirOffsetsAcrossBlocksAndATornTailIsLeftOut) {
   Write(dir + "/journal", text + "torn");
   std::vector<std::string> seen;
   std::vector<off_t> seen_at;
-  const std::optional<off_t> size =
-      ForEachLineOfRegularFile(dir + "/journal", [&](const std::string& l, off_t at) {
+  std::string tail;
+  const std::optional<off_t> size = ForEachLineOfRegularFile(
+      dir + "/journal",
+      [&](const std::string& l, off_t at) {
         seen.push_back(l);
         seen_at.push_back(at);
         return true;
-      });
+      },
+      &tail);
   ASSERT_TRUE(size.has_value());
+  EXPECT_EQ(tail, "torn");  // the unterminated last line, only to a caller that asks
   EXPECT_EQ(*size, static_cast<off_t>(text.size() + 4));
   EXPECT_EQ(seen, lines);
   EXPECT_EQ(seen_at, offsets);
   // Stopped by the callback: nothing after the line it refused.
   long calls = 0;
-  ForEachLineOfRegularFile(dir + "/journal", [&](const std::string&, off_t) { return ++calls < 2; });
+  tail = "unchanged";
+  ForEachLineOfRegularFile(
+      dir + "/journal", [&](const std::string&, off_t) { return ++calls < 2; }, &tail);
   EXPECT_EQ(calls, 2);
+  EXPECT_EQ(tail, "unchanged");  // stopped before the end: no tail is read
   EXPECT_FALSE(ForEachLineOfRegularFile(dir + "/absent", [](const std::string&, off_t) {
                  return true;
                }).has_value());
